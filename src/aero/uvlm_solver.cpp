@@ -10,17 +10,6 @@
 namespace rotornoise::aero {
 namespace {
 
-long count_steps(const TimeStepping& time) {
-  if (!(time.time_step > 0.0) || !(time.end_time > time.start_time)) {
-    throw std::invalid_argument("UvlmSolver: need time_step > 0 and end_time > start_time");
-  }
-  // Within 1e-4 of a whole number of steps counts as that number: a step
-  // written with few digits (0.0013333333 for 1/750 s) must not add a step.
-  const double steps = (time.end_time - time.start_time) / time.time_step;
-  const double nearest = std::round(steps);
-  return static_cast<long>(std::abs(steps - nearest) < 1e-4 ? nearest : std::ceil(steps));
-}
-
 std::span<const Vec3> trailing_edge_ring_nodes(const BoundSurface& surface) {
   const std::span<const Vec3> ring_nodes = surface.inertial().ring_nodes;
   return ring_nodes.subspan(surface.node_index(surface.rows(), 0),
@@ -40,7 +29,7 @@ backends::VortexRing ring_from_grid(std::span<const Vec3> nodes, int columns, in
 UvlmSolver::UvlmSolver(UvlmProblem problem, const backends::Backend& backend)
     : problem_(std::move(problem)),
       backend_(backend),
-      total_steps_(count_steps(problem_.time)),
+      total_steps_(step_count(problem_.time)),
       linear_solver_(problem_.linear_solve) {
   if (problem_.surfaces.empty()) {
     throw std::invalid_argument("UvlmSolver: at least one lifting surface is needed");

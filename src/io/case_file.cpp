@@ -1,6 +1,8 @@
 #include "rotornoise/io/case_file.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -253,6 +255,65 @@ void read_ground(const TableReader& table, RunAcoustics& acoustics) {
   }
 }
 
+// [acoustics] extension_start / extension_end (paper §5.3): the recorded
+// sources are continued by repeating their last revolution, which must be a
+// whole number of time steps of every simulated rotor (at its speed at the end
+// time) and must be recorded, with one step more for the periodicity check.
+void read_extension(const TableReader& table, CaseDefinition& definition) {
+  const auto start = table.number("extension_start", "s");
+  const auto end = table.number("extension_end", "s");
+  if (!start && !end) {
+    return;
+  }
+  if (!start || !end) {
+    table.fail(start ? "extension_start" : "extension_end",
+               "expected extension_start and extension_end together");
+  }
+  if (!(*end > *start)) {
+    table.fail("extension_end",
+               "expected extension_end > extension_start = " + detail::format_number(*start) +
+                   " s, got " + detail::format_number(*end));
+  }
+  const aero::TimeStepping& time = definition.time;
+  double slowest = std::numeric_limits<double>::infinity();
+  for (const RotorPlacement& rotor : definition.rotors) {
+    const double speed = rotor.motion.angular_speed.value(time.end_time);
+    if (rotor.aerodynamics && speed > 0.0) {
+      slowest = std::min(slowest, speed);
+    }
+  }
+  if (!std::isfinite(slowest)) {
+    table.fail("extension_start", "expected a turning [[rotor]] with aerodynamics to repeat");
+  }
+  const double revolution = 2.0 * pi / slowest;
+  const double steps = revolution / time.time_step;
+  const double period_steps = std::round(steps);
+  for (const RotorPlacement& rotor : definition.rotors) {
+    // Every simulated rotor must come back to the same azimuth after the period.
+    const double turns = rotor.motion.angular_speed.value(time.end_time) * period_steps *
+                         time.time_step / (2.0 * pi);
+    if (rotor.aerodynamics && std::abs(turns - std::round(turns)) > 1e-6) {
+      table.fail("extension_start",
+                 "expected one revolution of the slowest rotor (" +
+                     detail::format_number(revolution) + " s, " + detail::format_number(steps) +
+                     " time steps) to be a whole number of time steps and of revolutions of "
+                     "every rotor; rotor \"" +
+                     rotor.name + "\" turns " + detail::format_number(turns) +
+                     " times in it (choose azimuth_step so that 360 deg is a whole number of "
+                     "steps)");
+    }
+  }
+  const long recorded = aero::steps_from(time, definition.acoustics.source_start);
+  if (recorded < static_cast<long>(period_steps) + 1) {
+    table.fail("extension_start",
+               "expected at least one revolution plus one step recorded to repeat (" +
+                   detail::format_number(period_steps + 1) +
+                   " steps from source_start to the end time), got " + std::to_string(recorded));
+  }
+  definition.acoustics.extension =
+      RunAcoustics::Extension{*start, *end, static_cast<std::size_t>(period_steps)};
+}
+
 // [acoustics]: the source window and where the thickness noise comes from.
 // With "surface", every rotor's blade surface is built here, so that a
 // station whose section cannot be closed (an airfoil name that is not NACA
@@ -261,11 +322,17 @@ void read_acoustics(const TableReader& table, CaseDefinition& definition) {
   RunAcoustics& acoustics = definition.acoustics;
   acoustics.source_start = table.number("source_start", "s").value_or(acoustics.source_start);
   read_ground(table, acoustics);
+  read_extension(table, definition);
   acoustics.thickness =
       table
           .choice<ThicknessSource>("thickness", {{"compact", ThicknessSource::compact},
                                                  {"surface", ThicknessSource::surface}})
           .value_or(acoustics.thickness);
+  if (acoustics.thickness == ThicknessSource::surface && acoustics.extension) {
+    table.fail("thickness",
+               "expected thickness = \"compact\" with extension_start / extension_end: the "
+               "blade surfaces follow the case's kinematics, which the extension does not repeat");
+  }
   if (acoustics.thickness != ThicknessSource::surface) {
     if (table.contains("surface_chordwise_panels")) {
       table.fail("surface_chordwise_panels",
@@ -381,9 +448,9 @@ CaseDefinition parse_case(const std::string& text, const std::string& source_nam
     definition.acoustics.observers =
         acoustics::read_observers(root, definition.fluid.speed_of_sound, &definition.motion);
   }
-  if (const auto table = root.table(
-          "acoustics",
-          {"source_start", "thickness", "surface_chordwise_panels", "ground", "ground_height"})) {
+  if (const auto table =
+          root.table("acoustics", {"source_start", "extension_start", "extension_end", "thickness",
+                                   "surface_chordwise_panels", "ground", "ground_height"})) {
     if (!acoustics::has_observer_tables(root)) {
       root.fail("acoustics",
                 "expected [[observer]], [[observer_grid]] or [[observer_sphere]] tables to go "

@@ -87,39 +87,48 @@ void RotorNoiseSources::record(const aero::UvlmSolver& solver) {
   }
 }
 
-acoustics::CompactSourceHistory RotorNoiseSources::history() const {
+acoustics::CompactSourceHistory RotorNoiseSources::samples(const std::vector<Vec3>& positions,
+                                                           bool with_loads,
+                                                           const std::string& name_suffix) const {
   std::vector<std::string> names;
   for (const Element& element : elements_) {
-    names.push_back(element.name);
+    names.push_back(element.name + name_suffix);
   }
-  acoustics::CompactSourceHistory history(times_, elements_.size(), names);
+  acoustics::CompactSourceHistory recorded(times_, elements_.size(), names);
   for (std::size_t k = 0; k < times_.size(); ++k) {
     for (std::size_t e = 0; e < elements_.size(); ++e) {
-      acoustics::CompactSourceState& state = history.state(k, e);
-      state.position = positions_[k * elements_.size() + e];
-      state.load = loads_[k * elements_.size() + e];
+      acoustics::CompactSourceState& state = recorded.state(k, e);
+      state.position = positions[k * elements_.size() + e];
+      state.load = with_loads ? loads_[k * elements_.size() + e] : Vec3{};
       state.volume = elements_[e].volume;
     }
   }
+  return recorded;
+}
+
+acoustics::CompactSourceHistory RotorNoiseSources::extended(
+    acoustics::CompactSourceHistory recorded) const {
+  return extension_ ? acoustics::extend_by_last_period(recorded, *extension_) : recorded;
+}
+
+acoustics::CompactSourceHistory RotorNoiseSources::history() const {
+  acoustics::CompactSourceHistory history = extended(samples(positions_, true, ""));
   acoustics::differentiate_in_source_time(history, acoustics::HistoryEnds::one_sided);
   return history;
 }
 
 acoustics::CompactSourceHistory RotorNoiseSources::thickness_history() const {
-  std::vector<std::string> names;
-  for (const Element& element : elements_) {
-    names.push_back(element.name + " thickness");
-  }
-  acoustics::CompactSourceHistory history(times_, elements_.size(), names);
-  for (std::size_t k = 0; k < times_.size(); ++k) {
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
-      acoustics::CompactSourceState& state = history.state(k, e);
-      state.position = centroid_positions_[k * elements_.size() + e];
-      state.volume = elements_[e].volume;
-    }
-  }
+  acoustics::CompactSourceHistory history =
+      extended(samples(centroid_positions_, false, " thickness"));
   acoustics::differentiate_in_source_time(history, acoustics::HistoryEnds::one_sided);
   return history;
+}
+
+acoustics::PeriodicityMismatch RotorNoiseSources::periodicity_mismatch() const {
+  if (!extension_) {
+    throw std::logic_error("RotorNoiseSources::periodicity_mismatch: no extension was asked for");
+  }
+  return acoustics::periodicity_mismatch(samples(positions_, true, ""), *extension_);
 }
 
 }  // namespace rotornoise::io

@@ -1,6 +1,7 @@
 #include "rotornoise/io/uvlm_run.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -281,12 +282,7 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
   std::optional<RotorNoiseSources> noise_sources;
   if (!definition.acoustics.observers.empty() || definition.output.wopwop) {
     // Refuse before the run a window too short to differentiate the sources.
-    long recorded = 0;
-    for (long n = 1; n <= solver.total_steps(); ++n) {
-      const double time =
-          definition.time.start_time + static_cast<double>(n) * definition.time.time_step;
-      recorded += time >= definition.acoustics.source_start ? 1 : 0;
-    }
+    const long recorded = aero::steps_from(definition.time, definition.acoustics.source_start);
     if (recorded < 5) {
       throw InputError({definition.source_file.string(), 0, 0}, "acoustics.source_start",
                        "expected at least 5 steps from source_start to the end time to "
@@ -383,6 +379,23 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
   std::vector<ObserverNoiseResult> noise;
   std::vector<acoustics::ObserverPressure> pressures;
   std::optional<acoustics::CompactSourceHistory> source_history;
+  if (noise_sources && definition.acoustics.extension) {
+    // Paper §5.3: steady flight from the end on, so the last revolution
+    // repeats, carried with the aircraft's velocity at the end time.
+    const RunAcoustics::Extension& window = *definition.acoustics.extension;
+    const Vec3 velocity = solver.body_state().velocity_inertial;
+    noise_sources->extend_by_last_period({window.period_steps, velocity, window.start, window.end});
+    const acoustics::PeriodicityMismatch mismatch = noise_sources->periodicity_mismatch();
+    json.set("acoustics.extension.start_s", window.start);
+    json.set("acoustics.extension.end_s", window.end);
+    json.set("acoustics.extension.period_steps", static_cast<long>(window.period_steps));
+    json.set("acoustics.extension.period_s",
+             static_cast<double>(window.period_steps) * definition.time.time_step);
+    const std::array<double, 3> velocity_components{velocity.x, velocity.y, velocity.z};
+    json.set_array("acoustics.extension.velocity_m_s", velocity_components);
+    json.set("acoustics.extension.load_periodicity_mismatch", mismatch.load);
+    json.set("acoustics.extension.position_periodicity_mismatch_m", mismatch.position);
+  }
   if (noise_sources) {
     source_history = noise_sources->history();
   }

@@ -20,6 +20,16 @@ struct TimeStepping {
   double time_step = 0.0;   ///< s, > 0
 };
 
+/// Steps of a run, (end - start) / step rounded up; within 1e-4 of a whole
+/// number counts as that number, so that a step written with few digits
+/// (0.0013333333 for 1/750 s) does not add a step. Throws
+/// std::invalid_argument unless time_step > 0 and end_time > start_time.
+long step_count(const TimeStepping& time);
+
+/// How many of the steps n = 1 .. step_count end at or after `first_time`
+/// (at start + n step): the steps a recording from `first_time` keeps.
+long steps_from(const TimeStepping& time, double first_time);
+
 /// free: wake nodes move with the local velocity (free stream + induced);
 /// rigid: wake nodes move with the free stream only.
 enum class WakeModel { free, rigid };

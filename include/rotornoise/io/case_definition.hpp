@@ -12,8 +12,8 @@
 #include "rotornoise/acoustics/observer_output.hpp"
 #include "rotornoise/aero/refined_lu_solver.hpp"
 #include "rotornoise/aero/uvlm_settings.hpp"
-#include "rotornoise/backends/tree_code_backend.hpp"
 #include "rotornoise/backends/backend.hpp"
+#include "rotornoise/backends/tree_code_backend.hpp"
 #include "rotornoise/flight/helicopter_definition.hpp"
 #include "rotornoise/flight/rotor_model.hpp"
 #include "rotornoise/geometry/blade.hpp"
@@ -74,6 +74,17 @@ struct RunAcoustics {
   std::vector<acoustics::Observer> observers;
   /// s: steps before this time are not used as sources (the impulsive start).
   double source_start = -std::numeric_limits<double>::infinity();
+  /// [acoustics] extension_start / extension_end: when set, the sources cover
+  /// [start, end] s, outside the recorded steps by repeating the last
+  /// revolution (acoustics::extend_by_last_period, paper §5.3) moved with the
+  /// aircraft's velocity at the end time; `period_steps` is one revolution of
+  /// every simulated rotor in time steps.
+  struct Extension {
+    double start = 0.0;
+    double end = 0.0;
+    std::size_t period_steps = 0;
+  };
+  std::optional<Extension> extension;
   ThicknessSource thickness = ThicknessSource::compact;
   /// With ThicknessSource::surface: panels per side (upper, lower) along the
   /// chord of the blade surface; spanwise, the blade's lattice strips.

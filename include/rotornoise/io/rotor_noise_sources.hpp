@@ -10,9 +10,11 @@
 /// (geometry::blade_section_area_centroid, 0.42 c for NACA 00xx), carried by
 /// the blade's kinematics.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "rotornoise/acoustics/periodic_extension.hpp"
 #include "rotornoise/acoustics/source_history.hpp"
 #include "rotornoise/aero/uvlm_solver.hpp"
 #include "rotornoise/io/case_definition.hpp"
@@ -36,7 +38,16 @@ class RotorNoiseSources {
   std::size_t element_count() const { return elements_.size(); }
   std::size_t recorded_steps() const { return times_.size(); }
 
-  /// The recorded history with its source-time derivatives by second-order
+  /// From now on history() and thickness_history() continue the recorded
+  /// steps by repeating their last period (acoustics::extend_by_last_period).
+  void extend_by_last_period(const acoustics::PeriodicExtension& extension) {
+    extension_ = extension;
+  }
+  /// How far the recorded loads are from that periodicity (the loading
+  /// history); needs extend_by_last_period first.
+  acoustics::PeriodicityMismatch periodicity_mismatch() const;
+
+  /// The recorded history (extended, when asked) with its source-time derivatives by second-order
   /// finite differences (differentiate_in_source_time, one-sided ends):
   /// elements at the strips' quarter-chord points with their loads and
   /// volumes (the loading noise; the PSU-WOPWOP files of a run). Needs at
@@ -58,12 +69,20 @@ class RotorNoiseSources {
     std::size_t blade = 0;  ///< index into blades_
     Vec3 centroid_blade;    ///< section area centroid, blade frame, m
   };
+  // The recorded samples at `positions` (positions_ or centroid_positions_),
+  // with the loads or without, not yet differentiated.
+  acoustics::CompactSourceHistory samples(const std::vector<Vec3>& positions, bool with_loads,
+                                          const std::string& name_suffix) const;
+  // `recorded` continued by extension_, when one was asked for.
+  acoustics::CompactSourceHistory extended(acoustics::CompactSourceHistory recorded) const;
+
   std::vector<Element> elements_;
   std::vector<kinematics::RotorBladeKinematics> blades_;  ///< as make_uvlm_problem builds them
   std::vector<double> times_;
   std::vector<Vec3> positions_;           ///< [step][element]
   std::vector<Vec3> centroid_positions_;  ///< inertial, [step][element]
   std::vector<Vec3> loads_;               ///< force on the fluid, N, [step][element]
+  std::optional<acoustics::PeriodicExtension> extension_;
 };
 
 }  // namespace rotornoise::io
