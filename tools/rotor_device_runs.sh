@@ -14,9 +14,10 @@ runner=${RUNNER:-build/cuda/bin/rotor_study_runner}
 out=${OUT:-$PWD/out}
 mkdir -p "$out"
 nvidia-smi --query-gpu=name --format=csv,noheader | tee "$out/gpu.txt"
-# STUDIES (optional): the study folders to run, in that order; default all.
+# STUDIES (optional): the study folders to run, in that order; default all
+# (folders without case files, such as --prepare's placeholder-figures, hold none).
 studies=${STUDIES:-$(cd "$dir" && ls -d */ | tr -d /)}
-for case in $(for study in $studies; do ls "$dir/$study"/*.toml | sort; done); do
+for case in $(for study in $studies; do ls "$dir/$study"/*.toml 2>/dev/null | sort; done); do
   prefix=${case%.toml}
   [ -f "${prefix}_summary.txt" ] && continue
   start=$(date +%s.%N)

@@ -9,6 +9,8 @@ and prints a markdown table; figures go to docs/figures/rotor-*.png.
   tools/rotor_study.py landgrebe   (uses the 8 deg hover run; runs it when missing)
   tools/rotor_study.py glauert     # edgewise rotor, mu = 0.05 .. 0.3
   tools/rotor_study.py convergence [--backend cuda]   # paper section 5.2 rotor
+      [--repeats K] [--mesh-repeats M] [--meshes 4x10 8x25 16x30] [--conditions hover descent]
+      [--prepare | --results-only]   # K runs per point, collective 9 + k * 1e-9 deg
   tools/rotor_study.py sensitivity # the hover blow-up: back-end or case?
   tools/rotor_study.py stability   # which settings keep that hover wake bounded
   tools/rotor_study.py cvc         # free-wake hybrid wake: contours against all rings
@@ -19,6 +21,7 @@ Run with OMP_NUM_THREADS=2 (or 1) on a shared machine.
 import argparse
 import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -137,8 +140,8 @@ PAPER_TIP_SPEED = 218.0
 PAPER_RPM = PAPER_TIP_SPEED / PAPER_R * 60.0 / (2.0 * math.pi)
 
 
-def paper_rotor(name, revolutions, dpsi, descent=0.0, **kw):
-    return rotor_case(name, 5, PAPER_R, PAPER_RPM, 9.0, 0.064, revolutions, dpsi,
+def paper_rotor(name, revolutions, dpsi, descent=0.0, collective=9.0, **kw):
+    return rotor_case(name, 5, PAPER_R, PAPER_RPM, collective, 0.064, revolutions, dpsi,
                       freestream=(0.0, 0.0, descent), **kw)
 
 
@@ -147,11 +150,12 @@ def paper_rotor(name, revolutions, dpsi, descent=0.0, **kw):
 
 
 class Runner:
-    def __init__(self, build, out, backend, prepare=False):
+    def __init__(self, build, out, backend, prepare=False, results_only=False):
         self.binary = os.path.join(build, "bin", "rotor_study_runner")
         self.out = out
         self.backend = backend
         self.prepare = prepare  # only write the case files (for tools/rotor_device_runs.sh)
+        self.results_only = results_only  # never run: a case without its results gives None
 
     def run(self, study, name, text, force=False, backend=None):
         """Runs one case on `backend` (default: the runner's); a case with its
@@ -168,6 +172,10 @@ class Runner:
             with open(case) as f:
                 if f.read() == text:
                     return load(prefix)
+        if self.results_only:
+            print(f"  no results for {study}/{name} (or its case file differs): left out",
+                  file=sys.stderr)
+            return None
         with open(case, "w") as f:
             f.write(text)
         if self.prepare:
@@ -382,57 +390,193 @@ def study_glauert(runner, args):
     figure.savefig(os.path.join(FIGURES, "rotor-glauert.png"), dpi=120)
 
 
+def parse_mesh(text):
+    """'16x30' (chordwise x spanwise panels) -> (16, 30); also '16X30', '16×30', '16,30'."""
+    parts = re.split(r"[xX×,]", text.strip())
+    try:
+        mesh = tuple(int(v) for v in parts)
+    except ValueError:
+        mesh = ()
+    if len(mesh) != 2 or min(mesh) < 1:
+        raise argparse.ArgumentTypeError(f"mesh {text!r}: expected CHORDWISExSPANWISE, e.g. 16x30")
+    return mesh
+
+
+def repeat_statistics(values):
+    """Mean, sample standard deviation (nan for one value) and count."""
+    v = np.array([x for x in values if np.isfinite(x)], dtype=float)
+    if len(v) == 0:
+        return math.nan, math.nan, 0
+    return float(np.mean(v)), (float(np.std(v, ddof=1)) if len(v) > 1 else math.nan), len(v)
+
+
+def mean_last_revolutions(r, revolutions):
+    """CT averaged over the last `revolutions` revolutions of the history."""
+    n = int(round(r["steps_per_revolution"] * revolutions))
+    ct = np.atleast_1d(r["history"]["CT"])
+    return float(np.mean(ct[-n:])) if 0 < n <= len(ct) else math.nan
+
+
 def study_convergence(runner, args):
+    # Each point (condition, mesh, dpsi, cut-off) is run --repeats times with
+    # the collective moved by k * --perturbation (k = 0 .. K-1; k = 0 is the
+    # unperturbed case under its old name, so one repeat is the old study).
+    # The free wake is chaotic (docs/validation.md 9.R5, 9.R6): there a 1e-9
+    # deg seed grew to a few per cent of CT within 4-5 revolutions, so the
+    # repeats sample that spread (once the seed has grown to it), and the
+    # differences between points are read against it.
     v_h = PAPER_TIP_SPEED * math.sqrt(0.0065 / 2.0)
     descent = 0.4 * v_h
     print(f"\n### Paper section 5.2 rotor (R = {PAPER_R} m, Omega R = {PAPER_TIP_SPEED} m/s, 5 blades, "
           f"c = 0.064R, 9 deg): hover and descent at {descent:.2f} m/s = 0.4 v_h\n")
-    print("| condition | mesh | dpsi (deg) | wake cut-off (rev) | revolutions run | CT, last revolution | "
-          "cl at 0.75R | wall time (s) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
-    rows = []
     # One physical regularisation for every mesh and step (docs/theory.md,
     # "Surface-wake interaction core"): without it the singular bound vortices
     # meet the hover wake and the runs are fragile (study_sensitivity); 0.5 c
     # is the smallest core of study_stability that kept the hover runs bounded
     # at both 5 and 1.8 deg.
     interaction_core = args.interaction_core * 0.064 * PAPER_R
-    print(f"Interaction core radius {interaction_core:.4g} m = {args.interaction_core:g} c.\n")
-
-    def one(condition, mesh, dpsi, cutoff, revolutions):
-        vd = descent if condition == "descent" else 0.0
-        name = f"{condition}-{mesh[0]}x{mesh[1]}-dpsi{dpsi:g}-cut{cutoff:g}-rev{revolutions:g}"
-        text = paper_rotor(name, revolutions, dpsi, vd, chordwise=mesh[0], spanwise=mesh[1],
-                           cutoff_revolutions=cutoff, interaction_core=interaction_core)
-        r = runner.run("convergence", name, text)
-        s = r["sections"]
-        cl75 = np.interp(0.75, s["r_over_R"], s["cl"])
-        rows.append((condition, mesh, dpsi, cutoff, revolutions, r))
-        print(f"| {condition} | {mesh[0]}x{mesh[1]} | {dpsi:g} | {cutoff:g} | {revolutions:g} | "
-              f"{r['CT_mean_last_rev']:.5f} | {cl75:.4f} | {r['wall_time_s']:.0f} |", flush=True)
-        return r
-
+    print(f"Interaction core radius {interaction_core:.4g} m = {args.interaction_core:g} c. "
+          f"Repeats: collective 9 + k * {args.perturbation:g} deg, k = 0 .. K-1.\n")
     mesh = tuple(args.mesh)
     base = args.dpsi[0]
-    for condition in ("hover", "descent"):
+    repeats = max(1, args.repeats)
+    mesh_repeats = repeats if args.mesh_repeats is None else max(1, args.mesh_repeats)
+    mesh_conditions = args.conditions if args.mesh_conditions is None else args.mesh_conditions
+
+    # The points, in the old study's order; the reference of each condition
+    # (base mesh, base step, cut-off 3, 5 revolutions) is the point the
+    # cut-off, step and mesh series share.
+    points = []
+    for condition in args.conditions:
         for cutoff in args.cutoffs:
-            one(condition, mesh, base, cutoff, cutoff + 2)
+            points.append((condition, mesh, base, cutoff, cutoff + 2, repeats))
         for dpsi in args.dpsi[1:]:
-            one(condition, mesh, dpsi, 3, 5)
-        for m in args.meshes:
-            m = tuple(int(v) for v in m.split("x"))
-            if m != mesh:
-                one(condition, m, base, 3, 5)
+            points.append((condition, mesh, dpsi, 3, 5, repeats))
+        if condition in mesh_conditions:
+            for m in args.meshes:
+                if m != mesh:
+                    points.append((condition, m, base, 3, 5, mesh_repeats))
+        reference = (condition, mesh, base, 3, 5)
+        if not any(p[:5] == reference for p in points):
+            points.append(reference + (repeats,))
+    seen, unique = set(), []
+    for p in points:
+        if p[:5] not in seen:
+            seen.add(p[:5])
+            unique.append(p)
+    points = unique
+
+    def run_one(condition, m, dpsi, cutoff, revolutions, k):
+        vd = descent if condition == "descent" else 0.0
+        name = f"{condition}-{m[0]}x{m[1]}-dpsi{dpsi:g}-cut{cutoff:g}-rev{revolutions:g}"
+        if k > 0:  # never ends in -cpu/-cuda (tools/rotor_device_runs.sh)
+            name += f"-p{k}" if args.perturbation == 1e-9 else f"-p{k}-d{args.perturbation:g}"
+        text = paper_rotor(name, revolutions, dpsi, vd, collective=9.0 + k * args.perturbation,
+                           chordwise=m[0], spanwise=m[1], cutoff_revolutions=cutoff,
+                           interaction_core=interaction_core)
+        return runner.run("convergence", name, text)
+
+    two = args.average_revolutions
+    stats = {}
+    for condition, m, dpsi, cutoff, revolutions, count in points:
+        runs = [run_one(condition, m, dpsi, cutoff, revolutions, k) for k in range(count)]
+        runs = [r for r in runs if r is not None]  # --results-only: the runs that have results
+        if not runs:
+            continue
+        ct = [r["CT_mean_last_rev"] for r in runs]
+        # The longer mean only where the whole window has the full wake.
+        ct2 = [mean_last_revolutions(r, two) if revolutions - two >= cutoff else math.nan
+               for r in runs]
+        cl = [float(np.interp(0.75, r["sections"]["r_over_R"], r["sections"]["cl"])) for r in runs]
+        stats[(condition, m, dpsi, cutoff, revolutions)] = dict(
+            runs=runs, ct=repeat_statistics(ct), ct2=repeat_statistics(ct2), cl=repeat_statistics(cl),
+            ct_values=ct, wall=float(np.mean([r["wall_time_s"] for r in runs])))
+
+    def cell(statistic, digits):
+        mean, sd, n = statistic
+        if n == 0:
+            return "—"
+        return f"{mean:.{digits}f}" if n < 2 else f"{mean:.{digits}f} ± {sd:.2g}"
+
+    print(f"Means over the K repeats ± their sample standard deviation; CT averaged over the last "
+          f"revolution and over the last {two:g} (— where that window is not all past the cut-off); "
+          f"cl at 0.75 R = T'/(q_r c), last-revolution mean, interpolated; wall time per run.\n")
+    print(f"| condition | mesh | dpsi (deg) | wake cut-off (rev) | revolutions run | K | "
+          f"CT, last revolution | CT, last {two:g} revolutions | cl at 0.75R | wall time (s) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for key, s in stats.items():
+        condition, m, dpsi, cutoff, revolutions = key
+        print(f"| {condition} | {m[0]}x{m[1]} | {dpsi:g} | {cutoff:g} | {revolutions:g} | {s['ct'][2]} | "
+              f"{cell(s['ct'], 5)} | {cell(s['ct2'], 5)} | {cell(s['cl'], 4)} | {s['wall']:.0f} |",
+              flush=True)
+
+    # Differences from the reference in units of the combined standard error
+    # sqrt(sd_a^2/K_a + sd_b^2/K_b). A point of one run has no sd of its own:
+    # it takes the pooled sd of its condition's repeated points (marked *).
+    def pooled(condition, which):
+        num = den = 0.0
+        for key, s in stats.items():
+            mean, sd, n = s[which]
+            if key[0] == condition and n > 1:
+                num += (n - 1) * sd * sd
+                den += n - 1
+        return math.sqrt(num / den) if den > 0 else math.nan
+
+    def difference(a, b, pooled_sd):
+        (ma, sa, na), (mb, sb, nb) = a, b
+        if na == 0 or nb == 0:
+            return "—", "—"
+        flagged = False
+        if na < 2:
+            sa, flagged = pooled_sd, True
+        if nb < 2:
+            sb, flagged = pooled_sd, True
+        percent = f"{100 * (ma / mb - 1):+.1f} %"
+        se = math.sqrt(sa * sa / na + sb * sb / nb)
+        if not (se > 0):  # nan or 0: no spread known
+            return percent, "—"
+        return percent, f"{(ma - mb) / se:+.1f}{'*' if flagged else ''}"
+
+    print(f"\nDifferences from each condition's reference point ({mesh[0]}x{mesh[1]}, {base:g} deg, "
+          f"cut-off 3, 5 revolutions), and in units of the combined standard error "
+          f"sqrt(sd_a^2/K_a + sd_b^2/K_b) (\\* : a one-run side takes its condition's pooled sd). "
+          f"|d/SE| below about 2-3 is within the run-to-run spread.\n")
+    for condition in args.conditions:
+        parts = [f"{label} " + (f"{pooled(condition, w):.2e}" if np.isfinite(pooled(condition, w))
+                                else "— (no repeats)") for label, w in
+                 (("CT", "ct"), (f"CT {two:g} rev", "ct2"), ("cl(0.75R)", "cl"))]
+        print(f"- {condition}: pooled sd over the repeated points: " + ", ".join(parts))
+    print()
+    print(f"| condition | point | K | CT, last revolution: diff | diff / SE | "
+          f"CT, last {two:g} revolutions: diff | diff / SE | cl at 0.75R: diff | diff / SE |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for key, s in stats.items():
+        condition, m, dpsi, cutoff, revolutions = key
+        ref = (condition, mesh, base, 3, 5)
+        if key == ref or ref not in stats:
+            continue
+        r = stats[ref]
+        cells = []
+        for which in ("ct", "ct2", "cl"):
+            cells += difference(s[which], r[which], pooled(condition, which))
+        print(f"| {condition} | {m[0]}x{m[1]}, {dpsi:g} deg, cut {cutoff:g} | {s['ct'][2]} | "
+              + " | ".join(cells) + " |", flush=True)
+
     figure, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
     for condition, style in (("hover", "-"), ("descent", "--")):
-        for row in rows:
-            if row[0] == condition and row[2] == base and row[1] == mesh:
-                h = row[5]["history"]
-                a.plot(h["time"] * PAPER_RPM / 60, h["CT"], style, lw=0.8,
-                       label=f"{condition}, cut-off {row[3]:g} rev")
-                s = row[5]["sections"]
-                b.plot(s["r_over_R"], s["cl"], style + "o", ms=2,
-                       label=f"{condition}, cut-off {row[3]:g} rev")
+        for key, s in stats.items():
+            if key[0] == condition and key[2] == base and key[1] == mesh:
+                color = None  # the repeats (thin) in the colour of their k = 0 run
+                for k, r in enumerate(s["runs"]):
+                    label = f"{condition}, cut-off {key[3]:g} rev" if k == 0 else None
+                    width = 0.8 if k == 0 else 0.4
+                    h = r["history"]
+                    line, = a.plot(h["time"] * PAPER_RPM / 60, h["CT"], style, lw=width, label=label,
+                                   color=color)
+                    color = line.get_color()
+                    sec = r["sections"]
+                    b.plot(sec["r_over_R"], sec["cl"], style + ("o" if k == 0 else ""), ms=2, lw=width,
+                           color=color, label=label)
     a.set_xlabel("revolutions")
     a.set_ylabel("CT")
     a.legend(fontsize=7)
@@ -615,8 +759,28 @@ def main():
     parser.add_argument("--ff-cutoff", type=float, default=3,
                         help="wake cut-off of the forward-flight runs, revolutions")
     parser.add_argument("--mu", type=float, nargs="+", default=[0.0, 0.05, 0.1, 0.15, 0.2, 0.3])
-    parser.add_argument("--mesh", type=int, nargs=2, default=[4, 10])
-    parser.add_argument("--meshes", nargs="+", default=["2x6", "4x10", "8x25"])
+    parser.add_argument("--mesh", type=int, nargs=2, default=[4, 10],
+                        help="chordwise and spanwise panels of the cut-off and dpsi runs")
+    parser.add_argument("--meshes", type=parse_mesh, nargs="+",
+                        default=[(2, 6), (4, 10), (8, 25)],
+                        help="meshes of the convergence study, CHORDWISExSPANWISE (e.g. 16x30)")
+    parser.add_argument("--repeats", type=int, default=1,
+                        help="convergence: runs per point, collective 9 + k * --perturbation deg")
+    parser.add_argument("--mesh-repeats", type=int, default=None,
+                        help="convergence: runs per point of the --meshes (default --repeats)")
+    parser.add_argument("--perturbation", type=float, default=1e-9,
+                        help="convergence: collective step between repeats (deg)")
+    parser.add_argument("--conditions", nargs="+", default=["hover", "descent"],
+                        choices=["hover", "descent"], help="convergence: flight conditions")
+    parser.add_argument("--mesh-conditions", nargs="+", default=None, choices=["hover", "descent"],
+                        help="convergence: conditions of the --meshes points (default --conditions)")
+    parser.add_argument("--average-revolutions", type=float, default=2,
+                        help="convergence: the longer CT mean, over this many last revolutions")
+    parser.add_argument("--results-only", action="store_true",
+                        help="convergence: print from the results in OUT, run nothing; a case "
+                             "without results is left out of the table")
+    parser.add_argument("--figures", default=None,
+                        help="folder of the figures (default docs/figures; with --prepare OUT/placeholder-figures)")
     parser.add_argument("--prepare", action="store_true",
                         help="write the case files only (to run them elsewhere)")
     parser.add_argument("--dpsi", type=float, nargs="+", default=[5.0, 2.8125, 1.8],
@@ -636,10 +800,12 @@ def main():
                         help="collective perturbations (deg) of the all-ring noise floor")
     args = parser.parse_args()
     global FIGURES
-    if args.prepare:
+    if args.figures is not None:
+        FIGURES = args.figures
+    elif args.prepare:
         FIGURES = os.path.join(args.out, "placeholder-figures")  # keep docs/figures intact
     os.makedirs(FIGURES, exist_ok=True)
-    runner = Runner(args.build, args.out, args.backend, args.prepare)
+    runner = Runner(args.build, args.out, args.backend, args.prepare, args.results_only)
     studies = ["hover", "landgrebe", "glauert", "convergence"] if args.study == "all" else [args.study]
     for study in studies:
         globals()["study_" + study](runner, args)
