@@ -6,20 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "rotornoise/io/case_file.hpp"
-#include "rotornoise/io/npy_file.hpp"
-#include "rotornoise/io/uvlm_run.hpp"
 #include "unit/case_file_error.hpp"
 #include "unit/expect_mentions.hpp"
+#include "unit/run_case_pressures.hpp"
 
 using namespace rotornoise;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -74,25 +69,6 @@ samples = 200
   return text.str();
 }
 
-struct RunResult {
-  io::NpyArray pressures;  ///< (observers, samples, 4): t, thickness, loading, total
-  std::string summary;     ///< summary.json
-};
-
-RunResult run(const std::string& text, const std::string& folder) {
-  const io::CaseDefinition definition = io::parse_case(text, folder + ".toml");
-  io::RunOptions options;
-  options.output_directory = fs::path(::testing::TempDir()) / folder;
-  options.force = true;
-  options.backend = backends::BackendKind::reference;
-  io::run_uvlm_case(definition, options);
-  RunResult result{io::read_npy(options.output_directory / "observer_pressures.npy"), ""};
-  std::ifstream summary(options.output_directory / "summary.json");
-  result.summary.assign(std::istreambuf_iterator<char>(summary), {});
-  fs::remove_all(options.output_directory);
-  return result;
-}
-
 // Largest |a - b| over the largest |b| in column `column` (1 thickness,
 // 2 loading) of every observer.
 double relative_difference(const io::NpyArray& a, const io::NpyArray& b, std::size_t column) {
@@ -117,10 +93,11 @@ InputError extension_error(const std::string& acoustics) {
 }  // namespace
 
 TEST(RunExtension, RepeatedRevolutionGivesTheNoiseOfTheRotorSimulatedAllTheWay) {
-  const RunResult simulated = run(rotor_case(8.0, 0.4) + "[acoustics]\nsource_start = 0.0995\n",
-                                  "rotornoise_extension_simulated");
-  const RunResult extended =
-      run(rotor_case(8.0, 0.25) + kExtension, "rotornoise_extension_repeated");
+  const test_support::RunPressures simulated = test_support::run_case_pressures(
+      rotor_case(8.0, 0.4) + "[acoustics]\nsource_start = 0.0995\n",
+      "rotornoise_extension_simulated");
+  const test_support::RunPressures extended = test_support::run_case_pressures(
+      rotor_case(8.0, 0.25) + kExtension, "rotornoise_extension_repeated");
   ASSERT_EQ(extended.pressures.shape, simulated.pressures.shape);
   // Thickness: the blade kinematics are periodic in the hub frame, so the
   // repeated positions equal the simulated ones to the rounding of 20 m/s

@@ -6,16 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "rotornoise/io/case_file.hpp"
-#include "rotornoise/io/npy_file.hpp"
-#include "rotornoise/io/uvlm_run.hpp"
+#include "unit/run_case_pressures.hpp"
 
 using namespace rotornoise;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -49,18 +45,9 @@ sectional_loads = false
 
 const std::string kTimes = "start = 0.05\nend = 0.07\nsamples = 64\n";
 
-// p'(t) of every observer of the run of `text`: (observers, samples, 4),
-// exactly as computed (NPY keeps every bit).
+// p'(t) of every observer of the run of `text`: (observers, samples, 4).
 io::NpyArray run_pressures(const std::string& text, const std::string& folder) {
-  const io::CaseDefinition definition = io::parse_case(text, folder + ".toml");
-  io::RunOptions options;
-  options.output_directory = fs::path(::testing::TempDir()) / folder;
-  options.force = true;
-  options.backend = backends::BackendKind::reference;
-  io::run_uvlm_case(definition, options);
-  io::NpyArray pressures = io::read_npy(options.output_directory / "observer_pressures.npy");
-  fs::remove_all(options.output_directory);
-  return pressures;
+  return test_support::run_case_pressures(text, folder).pressures;
 }
 
 // Column `column` (1 thickness, 2 loading, 3 total) of observer `o`.
