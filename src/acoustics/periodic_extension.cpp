@@ -99,13 +99,24 @@ PeriodicityMismatch periodicity_mismatch(const CompactSourceHistory& recorded,
       largest_load = std::max(largest_load, norm(recorded.state(k, e).load));
     }
   }
+  double change_squared = 0.0;
+  double load_squared = 0.0;
+  Vec3 total_now;
+  Vec3 total_before;
   for (std::size_t e = 0; e < recorded.element_count(); ++e) {
     const CompactSourceState& now = recorded.state(last, e);
     const CompactSourceState& before = recorded.state(earlier, e);
     mismatch.load = std::max(mismatch.load, norm(now.load - before.load));
     mismatch.position = std::max(mismatch.position, norm(now.position - before.position - shift));
+    change_squared += dot(now.load - before.load, now.load - before.load);
+    load_squared += dot(now.load, now.load);
+    total_now += now.load;
+    total_before += before.load;
   }
   mismatch.load = largest_load > 0.0 ? mismatch.load / largest_load : 0.0;
+  mismatch.load_rms = load_squared > 0.0 ? std::sqrt(change_squared / load_squared) : 0.0;
+  mismatch.total_load =
+      norm(total_now) > 0.0 ? norm(total_now - total_before) / norm(total_now) : 0.0;
   return mismatch;
 }
 

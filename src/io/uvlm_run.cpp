@@ -394,6 +394,8 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
     const std::array<double, 3> velocity_components{velocity.x, velocity.y, velocity.z};
     json.set_array("acoustics.extension.velocity_m_s", velocity_components);
     json.set("acoustics.extension.load_periodicity_mismatch", mismatch.load);
+    json.set("acoustics.extension.load_rms_periodicity_mismatch", mismatch.load_rms);
+    json.set("acoustics.extension.total_load_periodicity_mismatch", mismatch.total_load);
     json.set("acoustics.extension.position_periodicity_mismatch_m", mismatch.position);
   }
   if (noise_sources) {

@@ -97,6 +97,8 @@ TEST(AcousticsPeriodicExtension, RepeatsTheLastPeriodOfASteadyRotorAsItsExactMot
   }
   const PeriodicityMismatch mismatch = periodicity_mismatch(recorded, extension);
   EXPECT_LT(mismatch.load, 1e-13);
+  EXPECT_LT(mismatch.load_rms, 1e-13);
+  EXPECT_LT(mismatch.total_load, 1e-13);
   EXPECT_LT(mismatch.position, 1e-12);
 }
 
@@ -112,7 +114,11 @@ TEST(AcousticsPeriodicExtension, MismatchMeasuresGrowingLoadsAndAWrongVelocity) 
   const Vec3 velocity_error{0.0, 0.0, 0.25};
   const PeriodicExtension extension{kPeriodSteps, kVelocity + velocity_error, 0.0, 2.0};
   const PeriodicityMismatch mismatch = periodicity_mismatch(recorded, extension);
-  EXPECT_NEAR(mismatch.load, rotor.growth * kPeriod / (1.0 + rotor.growth * last_time), 1e-12);
+  const double expected = rotor.growth * kPeriod / (1.0 + rotor.growth * last_time);
+  EXPECT_NEAR(mismatch.load, expected, 1e-12);
+  // Every element grows alike, so the rms and the total change by as much.
+  EXPECT_NEAR(mismatch.load_rms, expected, 1e-12);
+  EXPECT_NEAR(mismatch.total_load, expected, 1e-12);
   EXPECT_NEAR(mismatch.position, norm(velocity_error) * kPeriod, 1e-12);
 }
 

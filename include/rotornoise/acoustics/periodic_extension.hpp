@@ -32,6 +32,15 @@ struct PeriodicityMismatch {
   /// max over elements |load(last) - load(last - period)|, over the largest
   /// |load| of the last period (0 when every load is zero).
   double load = 0.0;
+  /// The same change in the rms over elements: sqrt(sum |load(last) -
+  /// load(last - period)|^2 / sum |load(last)|^2) (0 when every load is
+  /// zero). A free wake's blade-vortex encounters differ from one revolution
+  /// to the next at a few strips, which sets `load`; this says how much of
+  /// the whole loading changed.
+  double load_rms = 0.0;
+  /// The total load (sum over elements) of the last sample against the one a
+  /// period earlier, over the total's magnitude (0 when it is zero).
+  double total_load = 0.0;
   /// m: max over elements |y(last) - y(last - period) - velocity * period|.
   double position = 0.0;
 };
