@@ -298,8 +298,33 @@ def landgrebe(ct, sigma, blades, psi_deg, twist_deg=0.0):
     return r, z
 
 
+def early_descent(tip, ct, sigma, blades=2):
+    """Descent metrics of the tip vortex before the first blade passage, in units
+    of Landgrebe's k1 (and k2 after it); NOTES-landgrebe.md. "from TE" measures
+    from the trailing-edge row (age 0), not from the rotor plane; "first half"
+    is the mean rate over ages 0 .. psi_b/2 from the trailing edge; "pile" is the
+    mean r/R and z/R of the tip vortex older than 2 revolutions (the rolled-up
+    starting wake of an impulsive start parks there instead of moving away)."""
+    k1 = -0.25 * ct / sigma
+    k2 = -1.41 * math.sqrt(ct / 2.0)
+    psi_b = 2.0 * math.pi / blades
+    age = np.radians(tip["wake_age_deg"])
+    out = {}
+    for key in ("centroid", "tip_node"):
+        z = tip[key + "_z_over_R"]
+        z_b = np.interp(psi_b, age, z)
+        out[key] = (z_b / psi_b / k1, (z_b - z[0]) / psi_b / k1,
+                    (np.interp(psi_b / 2, age, z) - z[0]) / (psi_b / 2) / k1,
+                    (np.interp(2 * psi_b, age, z) - z_b) / psi_b / k2)
+    old = age > 4.0 * math.pi
+    out["pile"] = ((float(np.mean(tip["centroid_r_over_R"][old])), float(np.mean(tip["centroid_z_over_R"][old])))
+                   if old.any() else (float("nan"), float("nan")))
+    return out
+
+
 def study_landgrebe(runner, args):
     sigma = 2 * 0.16667 / math.pi
+    chord = 0.1905
     print("\n### Tip vortex against Landgrebe's generalized wake (Caradonna & Tung, 8 deg)\n")
     n = f"{args.revolutions:g}"
     variants = [
@@ -307,13 +332,31 @@ def study_landgrebe(runner, args):
         ("4 rev, rc 0.1c", "landgrebe", "lg-4rev", caradonna_tung(8.0, 4)),
         ("4 rev, rc 0.1c, dpsi 5 deg", "landgrebe", "lg-4rev-dpsi5", caradonna_tung(8.0, 4, dpsi=5.0)),
         (f"{n} rev, rc 0.25c", "landgrebe", f"lg-{n}rev-rc0p25c",
-         caradonna_tung(8.0, args.revolutions, core_radius=0.25 * 0.1905)),
+         caradonna_tung(8.0, args.revolutions, core_radius=0.25 * chord)),
+        # NOTES-landgrebe.md: where the early-descent gap comes from.
+        ("4 rev, rc 0.25c", "landgrebe", "lg-4rev-rc0p25c", caradonna_tung(8.0, 4, core_radius=0.25 * chord)),
+        ("4 rev, 24 spanwise panels", "landgrebe", "lg-4rev-span24", caradonna_tung(8.0, 4, spanwise=24)),
+        ("4 rev, 8 chordwise panels", "landgrebe", "lg-4rev-chord8", caradonna_tung(8.0, 4, chordwise=8)),
+        ("4 rev, interaction core 0.5c", "landgrebe", "lg-4rev-ic0p5c",
+         caradonna_tung(8.0, 4, interaction_core=0.5 * chord)),
+        ("6 rev, collective ramp over 1 rev", "landgrebe", "lg-6rev-ramp1",
+         caradonna_tung(8.0, 6, collective_ramp=60.0 / 1250.0)),
+        ("8 rev", "landgrebe", "lg-8rev", caradonna_tung(8.0, 8)),
+        ("10 rev", "landgrebe", "lg-10rev", caradonna_tung(8.0, 10)),
+        ("6 rev, wake cut at 3 rev", "landgrebe", "lg-6rev-cut3", caradonna_tung(8.0, 6, cutoff_revolutions=3)),
+        ("8 rev, wake cut at 3 rev", "landgrebe", "lg-8rev-cut3", caradonna_tung(8.0, 8, cutoff_revolutions=3)),
+        ("6 rev, wake cut at 3 rev, rc 0.25c", "landgrebe", "lg-6rev-cut3-rc0p25c",
+         caradonna_tung(8.0, 6, cutoff_revolutions=3, core_radius=0.25 * chord)),
+        ("8 rev, rc 0.25c", "landgrebe", "lg-8rev-rc0p25c", caradonna_tung(8.0, 8, core_radius=0.25 * chord)),
     ]
     figure, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
     psi_plot = np.linspace(0, 720, 200)
     table = []
+    metrics = []
     for label, study, name, text in variants:
         r = runner.run(study, name, text)
+        if r is None:  # --results-only and not run yet
+            continue
         ct = r["CT_mean_last_rev"]
         tip = r["tip"]
         psi = tip["wake_age_deg"]
@@ -326,6 +369,7 @@ def study_landgrebe(runner, args):
             l_r, l_z = landgrebe(ct, sigma, 2, np.array([psi[i]]))
             table.append((label, ct, psi[i], tip["centroid_r_over_R"][i], l_r[0],
                           tip["centroid_z_over_R"][i], l_z[0], tip["tip_node_z_over_R"][i]))
+        metrics.append((label, ct, early_descent(tip, ct, sigma)))
     ct8 = table[0][1]
     lr, lz = landgrebe(ct8, sigma, 2, psi_plot)
     a.plot(psi_plot, lr, "k--", label=f"Landgrebe, CT = {ct8:.4f}")
@@ -334,8 +378,8 @@ def study_landgrebe(runner, args):
     a.set_ylabel("r/R")
     b.set_xlabel("wake age (deg)")
     b.set_ylabel("z/R")
-    a.legend(fontsize=7)
-    b.legend(fontsize=7)
+    a.legend(fontsize=6)
+    b.legend(fontsize=6)
     a.set_title("tip vortex radial position")
     b.set_title("tip vortex axial position")
     figure.tight_layout()
@@ -344,6 +388,14 @@ def study_landgrebe(runner, args):
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for row in table:
         print(f"| {row[0]} | {row[1]:.5f} | {row[2]:.0f} | {row[3]:.3f} | {row[4]:.3f} | {row[5]:.4f} | {row[6]:.4f} | {row[7]:.4f} |")
+    print("\n### Descent before the first blade passage, in Landgrebe's k1 (after it, in k2)\n")
+    print("| run | CT | centroid 0-180 deg | from TE | first 90 deg from TE | 180-360 deg / k2 "
+          "| tip node 0-180 deg | from TE | first 90 deg from TE | 180-360 deg / k2 | r/R, z/R older than 2 rev |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for label, ct, m in metrics:
+        c, t = m["centroid"], m["tip_node"]
+        print(f"| {label} | {ct:.5f} | {c[0]:.2f} | {c[1]:.2f} | {c[2]:.2f} | {c[3]:.2f} "
+              f"| {t[0]:.2f} | {t[1]:.2f} | {t[2]:.2f} | {t[3]:.2f} | {m['pile'][0]:.2f}, {m['pile'][1]:.2f} |")
 
 
 def glauert_inflow(ct, mu):
