@@ -47,11 +47,11 @@ class RotorNoiseSources {
   /// history); needs extend_by_last_period first.
   acoustics::PeriodicityMismatch periodicity_mismatch() const;
 
-  /// The recorded history (extended, when asked) with its source-time derivatives by second-order
-  /// finite differences (differentiate_in_source_time, one-sided ends):
-  /// elements at the strips' quarter-chord points with their loads and
-  /// volumes (the loading noise; the PSU-WOPWOP files of a run). Needs at
-  /// least 5 recorded steps.
+  /// The recorded history (extended, when asked) with its source-time
+  /// derivatives by second-order finite differences
+  /// (differentiate_in_source_time, one-sided ends): elements at the strips'
+  /// quarter-chord points with their loads and volumes (the loading noise;
+  /// the PSU-WOPWOP files of a run). Needs at least 5 recorded steps.
   acoustics::CompactSourceHistory history() const;
 
   /// The thickness sources: the same strips' volumes at their sections' area
