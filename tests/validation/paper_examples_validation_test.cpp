@@ -1,12 +1,12 @@
 // The paper's case studies (examples/paper/*.toml) are too heavy for CI, so
 // each runs here as a reduced variant (issue 3): the same file with 2 x 4
 // panels per blade, 20 deg steps of the fastest rotor (40 deg of the tail
-// rotor in mr-tr-descent), 1 revolution of free
-// wake and about one second of flight from its start, its last revolution
-// repeated (paper §5.3) to cover the microphones, through the trim, the
-// acoustics and the metrics. What is checked: the run completes, the main
-// rotor carries the helicopter's weight, the extension repeats one
-// revolution, and every microphone gets finite, audible levels.
+// rotor in mr-tr-descent), 1 revolution of free wake and about one second of
+// flight from its start, its last revolution repeated (paper §5.3) to cover
+// the microphones, through the trim, the acoustics and the metrics. What is
+// checked: the run completes, the main rotor carries the helicopter's weight,
+// the extension repeats one revolution, and every microphone gets finite,
+// audible levels.
 #include <gtest/gtest.h>
 
 #include <cmath>
