@@ -14,6 +14,11 @@ runner=${RUNNER:-build/cuda/bin/rotor_study_runner}
 out=${OUT:-$PWD/out}
 mkdir -p "$out"
 nvidia-smi --query-gpu=name --format=csv,noheader | tee "$out/gpu.txt"
+# Packs DIR into $OUT/results.tar.gz through a temporary file, so that a call
+# cut off while packing still returns the previous, whole pack.
+pack() {
+  tar czf "$out/results.tar.gz.tmp" -C "$dir" . && mv -f "$out/results.tar.gz.tmp" "$out/results.tar.gz"
+}
 # STUDIES (optional): the study folders to run, in that order; default all
 # (folders without case files, such as --prepare's placeholder-figures, hold none).
 studies=${STUDIES:-$(cd "$dir" && ls -d */ | tr -d /)}
@@ -25,6 +30,6 @@ for case in $(for study in $studies; do ls "$dir/$study"/*.toml 2>/dev/null | so
   [[ $prefix == *-cpu ]] && backend=cpu  # a case with its own back-end (rotor_study.py)
   ROTOR_STUDY_BACKEND=$backend "$runner" "$case" "$prefix" | grep RotorStudy: || echo "FAILED $case"
   echo "$case $(awk -v a="$(date +%s.%N)" -v b="$start" 'BEGIN { printf "%.1f", a - b }') s"
-  tar czf "$out/results.tar.gz" -C "$dir" .
+  pack
 done
-tar czf "$out/results.tar.gz" -C "$dir" .
+pack
