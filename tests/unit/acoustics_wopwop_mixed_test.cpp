@@ -270,7 +270,6 @@ TEST(AcousticsWopwopMixed, AcousticsCaseRunsBothKindsAndSaysSo) {
     }
   }
   const std::vector<Observer> mics = observers();
-  const UniformTimeGrid& grid = mics[0].grid;
   {
     std::ofstream out(dir / "case.toml");
     out << "[case]\nname = \"mixed\"\n[medium]\ndensity = 1.226\nspeed_of_sound = 340.0\n"
@@ -296,14 +295,9 @@ TEST(AcousticsWopwopMixed, AcousticsCaseRunsBothKindsAndSaysSo) {
   const WopwopStoredSources sources =
       wopwop_stored_sources(patch, &loading, line_volumes(), air, "memory");
   const auto expected = stored_sources_pressure(sources, std::span(mics).first(1), air, {});
-  const metrics::PressureRecord csv = metrics::read_pressure_csv(dir / "out/observer_in_plane.csv");
-  ASSERT_EQ(csv.time.size(), grid.count);
-  const double scale = peak(expected, &ObserverPressure::total);
-  for (std::size_t i = 0; i < grid.count; ++i) {
-    EXPECT_NEAR(csv.pressure[0][i], expected[0].thickness[i], 1e-9 * scale);
-    EXPECT_NEAR(csv.pressure[1][i], expected[0].loading[i], 1e-9 * scale);
-    EXPECT_NEAR(csv.pressure[2][i], expected[0].total[i], 1e-9 * scale);
-  }
+  test_support::expect_csv_holds(
+      dir / "out/observer_in_plane.csv", expected[0],
+      {&ObserverPressure::thickness, &ObserverPressure::loading, &ObserverPressure::total}, 1e-9);
   std::filesystem::remove_all(dir);
 }
 

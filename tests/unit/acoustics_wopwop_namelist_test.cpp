@@ -287,7 +287,6 @@ TEST(AcousticsWopwopNamelist, AcousticsCaseRunsANamelist) {
         << "&CB\n  Title = 'Constant Rotation'\n  AngleType = 'Timeindependent'\n"
         << "  AxisType = 'Timeindependent'\n  AxisValue = 0, 0, 1\n  angleValue = 0.0\n/\n";
   }
-  const UniformTimeGrid grid = observers()[0].grid;
   {
     std::ofstream out(dir / "case.toml");
     out << "[case]\nname = \"namelist\"\n[medium]\ndensity = 1.226\nspeed_of_sound = 340.0\n"
@@ -311,13 +310,9 @@ TEST(AcousticsWopwopNamelist, AcousticsCaseRunsANamelist) {
   const std::vector<Observer> mics = observers();
   const auto expected =
       source_time_dominant_pressure(sources.history, std::span(mics).first(1), air, settings);
-  const metrics::PressureRecord csv = metrics::read_pressure_csv(dir / "out/observer_in_plane.csv");
-  ASSERT_EQ(csv.time.size(), grid.count);
-  const double scale = peak(expected, &ObserverPressure::total);
-  for (std::size_t i = 0; i < grid.count; ++i) {
-    // The namelist's Omega printed to 17 digits is the same double.
-    EXPECT_NEAR(csv.pressure[2][i], expected[0].total[i], 1e-9 * scale);
-  }
+  // The namelist's Omega printed to 17 digits is the same double.
+  test_support::expect_csv_holds(dir / "out/observer_in_plane.csv", expected[0],
+                                 {&ObserverPressure::total}, 1e-9);
   // The namelist's rho must be the case's [medium] density.
   {
     std::ofstream out(dir / "case_medium.toml");

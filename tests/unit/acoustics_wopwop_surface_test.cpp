@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "observer_pressure_difference.hpp"
 #include "rotornoise/acoustics/acoustics_case.hpp"
 #include "rotornoise/acoustics/acoustics_run.hpp"
 #include "rotornoise/acoustics/source_time_dominant.hpp"
@@ -22,41 +23,20 @@
 #include "rotornoise/core/error.hpp"
 #include "rotornoise/io/wopwop_functional.hpp"
 #include "rotornoise/io/wopwop_patch.hpp"
-#include "rotornoise/metrics/pressure_csv.hpp"
 #include "unit/acoustics_case_observer.hpp"
 #include "unit/expect_mentions.hpp"
 #include "wopwop_rotating_blade.hpp"
 
 using namespace rotornoise;
 using namespace rotornoise::acoustics;
+using test_support::difference;
 using test_support::expect_mentions;
+using test_support::peak;
 using namespace rotornoise::test_support::rotating_blade;
 
 namespace {
 
 const Medium air{1.226, 340.0};
-
-double peak(const std::vector<ObserverPressure>& p, std::vector<double> ObserverPressure::*part) {
-  double value = 0.0;
-  for (const ObserverPressure& o : p) {
-    for (const double x : o.*part) {
-      value = std::max(value, std::abs(x));
-    }
-  }
-  return value;
-}
-
-// max |a - b| / max |b| of one part over every observer and time.
-double difference(const std::vector<ObserverPressure>& a, const std::vector<ObserverPressure>& b,
-                  std::vector<double> ObserverPressure::*part) {
-  double error = 0.0;
-  for (std::size_t o = 0; o < a.size(); ++o) {
-    for (std::size_t i = 0; i < (a[o].*part).size(); ++i) {
-      error = std::max(error, std::abs((a[o].*part)[i] - (b[o].*part)[i]));
-    }
-  }
-  return error / peak(b, part);
-}
 
 TEST(AcousticsWopwopSurface, RotatingBladeFilesMatchTheDirectSurfaceRun) {
   const std::vector<Observer> mics = observers();
@@ -176,7 +156,6 @@ TEST(AcousticsWopwopSurface, AcousticsCaseRunsSurfaceFiles) {
   io::write_wopwop_patch(dir / "blade_patch.dat", patch);
   io::write_wopwop_functional(dir / "blade_loading.dat", loading);
   const std::vector<Observer> mics = observers();
-  const UniformTimeGrid grid = mics[0].grid;
   {
     std::ofstream out(dir / "case.toml");
     out << "[case]\nname = \"blade-surface\"\n[medium]\ndensity = 1.226\nspeed_of_sound = 340.0\n"
@@ -197,12 +176,8 @@ TEST(AcousticsWopwopSurface, AcousticsCaseRunsSurfaceFiles) {
   settings.periodic_period = sources.period;
   const auto expected =
       source_time_dominant_pressure(sources.history, std::span(mics).first(1), air, settings);
-  const metrics::PressureRecord csv = metrics::read_pressure_csv(dir / "out/observer_in_plane.csv");
-  ASSERT_EQ(csv.time.size(), grid.count);
-  const double scale = peak(expected, &ObserverPressure::total);
-  for (std::size_t i = 0; i < grid.count; ++i) {
-    EXPECT_NEAR(csv.pressure[2][i], expected[0].total[i], 1e-9 * scale);
-  }
+  test_support::expect_csv_holds(dir / "out/observer_in_plane.csv", expected[0],
+                                 {&ObserverPressure::total}, 1e-9);
   // Surface patches take their thickness from the surface: no volumes file.
   {
     std::ofstream out(dir / "case_volumes.toml");
