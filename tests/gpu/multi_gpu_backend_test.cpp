@@ -35,6 +35,20 @@ std::vector<Vec3> velocities_of(const Backend& backend, std::span<const Vec3> ta
 constexpr std::size_t kTargetCounts[] = {1, 31, 33, 1000};
 constexpr std::size_t kSegmentCounts[] = {1, 33, 1000};
 
+/// Calls check(targets, segments) on seeded random inputs of every pair of
+/// those sizes.
+template <typename Check>
+void for_each_random_input(unsigned seed, Check check) {
+  std::mt19937 rng(seed);
+  for (const std::size_t target_count : kTargetCounts) {
+    for (const std::size_t segment_count : kSegmentCounts) {
+      const std::vector<Vec3> targets = random_points(rng, target_count);
+      const std::vector<VortexSegment> segments = random_segments(rng, segment_count);
+      check(targets, segments);
+    }
+  }
+}
+
 TEST(MultiGpuBackend, OneGpuGivesTheCudaBackendsVelocitiesToTheBit) {
   if (const std::string reason = multi_gpu_unavailable_reason(1); !reason.empty()) {
     GTEST_SKIP() << "no CUDA device or NCCL: " << reason;
@@ -43,17 +57,13 @@ TEST(MultiGpuBackend, OneGpuGivesTheCudaBackendsVelocitiesToTheBit) {
   const auto cuda = make_backend(BackendKind::cuda);
   EXPECT_EQ(multi->kind(), BackendKind::cuda);
   EXPECT_NE(multi->description().find("NCCL"), std::string::npos) << multi->description();
-  std::mt19937 rng(2026);
-  for (const std::size_t target_count : kTargetCounts) {
-    for (const std::size_t segment_count : kSegmentCounts) {
-      const std::vector<Vec3> targets = random_points(rng, target_count);
-      const std::vector<VortexSegment> segments = random_segments(rng, segment_count);
-      const std::vector<Vec3> expected = velocities_of(*cuda, targets, segments);
-      const std::vector<Vec3> actual = velocities_of(*multi, targets, segments);
-      EXPECT_EQ(std::memcmp(actual.data(), expected.data(), actual.size() * sizeof(Vec3)), 0)
-          << target_count << " targets, " << segment_count << " segments";
-    }
-  }
+  for_each_random_input(
+      2026, [&](const std::vector<Vec3>& targets, const std::vector<VortexSegment>& segments) {
+        const std::vector<Vec3> expected = velocities_of(*cuda, targets, segments);
+        const std::vector<Vec3> actual = velocities_of(*multi, targets, segments);
+        EXPECT_EQ(std::memcmp(actual.data(), expected.data(), actual.size() * sizeof(Vec3)), 0)
+            << targets.size() << " targets, " << segments.size() << " segments";
+      });
 }
 
 TEST(MultiGpuBackend, EveryGpuPresentMatchesTheReference) {
@@ -63,23 +73,19 @@ TEST(MultiGpuBackend, EveryGpuPresentMatchesTheReference) {
   }
   const auto multi = make_multi_gpu_backend(gpus);
   const auto reference = make_backend(BackendKind::reference);
-  std::mt19937 rng(13);
-  for (const std::size_t target_count : kTargetCounts) {
-    for (const std::size_t segment_count : kSegmentCounts) {
-      const std::vector<Vec3> targets = random_points(rng, target_count);
-      const std::vector<VortexSegment> segments = random_segments(rng, segment_count);
-      const std::vector<Vec3> expected = velocities_of(*reference, targets, segments);
-      const std::vector<Vec3> actual = velocities_of(*multi, targets, segments);
-      const double radius = half_diagonal(targets, segments);
-      for (std::size_t i = 0; i < target_count; ++i) {
-        const double allowed =
-            allowed_error(targets[i], segments, VortexCoreModel::vatistas, kCudaTolerance, radius);
-        EXPECT_LE(norm(actual[i] - expected[i]), allowed)
-            << gpus << " GPUs, target " << i << " of " << target_count << ", " << segment_count
-            << " segments";
-      }
-    }
-  }
+  for_each_random_input(
+      13, [&](const std::vector<Vec3>& targets, const std::vector<VortexSegment>& segments) {
+        const std::vector<Vec3> expected = velocities_of(*reference, targets, segments);
+        const std::vector<Vec3> actual = velocities_of(*multi, targets, segments);
+        const double radius = half_diagonal(targets, segments);
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+          const double allowed = allowed_error(targets[i], segments, VortexCoreModel::vatistas,
+                                               kCudaTolerance, radius);
+          EXPECT_LE(norm(actual[i] - expected[i]), allowed)
+              << gpus << " GPUs, target " << i << " of " << targets.size() << ", "
+              << segments.size() << " segments";
+        }
+      });
 }
 
 TEST(MultiGpuBackend, AWingRunOnOneGpuEqualsTheCudaBackendsRun) {

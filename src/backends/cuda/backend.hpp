@@ -271,11 +271,21 @@ void enqueue_induced_velocities(const Vec3* targets, int target_count,
                                 BiotSavartWorkspace& workspace, double* velocities,
                                 cudaStream_t stream);
 
-/// The influence-matrix kernel's input: ring j is corners[4 j + s], s = 0..3,
-/// relative to `frame`, with .w the core parameter of side s (corner s ->
-/// corner s + 1). Host side, for influence_matrix.cu and influence_system.cu.
-std::vector<float4> ring_corners(std::span<const VortexRing> rings, VortexCoreModel core,
-                                 const LocalFrame& frame);
+/// The influence-matrix kernel's input for one influence_matrix call, in that
+/// call's own local frame (the bounding box of the targets and the rings'
+/// corners): targets and normals as float4 (.w unused), and ring j as
+/// corners[4 j + s], s = 0..3, with .w the core parameter of side s (corner s
+/// -> corner s + 1). Host side, for influence_matrix.cu and
+/// influence_system.cu, so that both give the same entries to the bit.
+struct FramedInfluenceInput {
+  std::vector<float4> targets;
+  std::vector<float4> normals;
+  std::vector<float4> corners;
+};
+FramedInfluenceInput framed_influence_input(std::span<const Vec3> targets,
+                                            std::span<const Vec3> normals,
+                                            std::span<const VortexRing> rings,
+                                            VortexCoreModel core);
 /// Enqueues on `stream` the influence-matrix kernel: `matrix` (device,
 /// row-major target_count x ring_count) is overwritten. Counts must be positive.
 void enqueue_influence_matrix(const float4* targets, const float4* normals, int target_count,

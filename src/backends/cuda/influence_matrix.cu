@@ -62,8 +62,8 @@ __global__ void __launch_bounds__(kRingsPerBlock* kTargetsPerBlock)
   }
 }
 
-}  // namespace
-
+/// Ring j's corners relative to `frame`, the .w of corner s the core parameter of
+/// side s (corner s -> corner s + 1).
 std::vector<float4> ring_corners(std::span<const VortexRing> rings, VortexCoreModel core,
                                  const LocalFrame& frame) {
   std::vector<float4> corners(4 * rings.size());
@@ -76,6 +76,30 @@ std::vector<float4> ring_corners(std::span<const VortexRing> rings, VortexCoreMo
     }
   }
   return corners;
+}
+
+}  // namespace
+
+FramedInfluenceInput framed_influence_input(std::span<const Vec3> targets,
+                                            std::span<const Vec3> normals,
+                                            std::span<const VortexRing> rings,
+                                            VortexCoreModel core) {
+  std::vector<Vec3> points(targets.begin(), targets.end());
+  for (const VortexRing& ring : rings) {
+    points.insert(points.end(), ring.corners.begin(), ring.corners.end());
+  }
+  const LocalFrame frame = local_frame(points);
+  FramedInfluenceInput input;
+  input.targets.reserve(targets.size());
+  input.normals.reserve(targets.size());
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    input.targets.push_back(frame.point(targets[i], 0.0f));
+    input.normals.push_back(make_float4(static_cast<float>(normals[i].x),
+                                        static_cast<float>(normals[i].y),
+                                        static_cast<float>(normals[i].z), 0.0f));
+  }
+  input.corners = ring_corners(rings, core, frame);
+  return input;
 }
 
 void enqueue_influence_matrix(const float4* targets, const float4* normals, int target_count,
@@ -103,25 +127,12 @@ void CudaBackend::influence_matrix(std::span<const Vec3> targets, std::span<cons
   const int target_count = checked_count(targets.size(), "targets");
   const int ring_count = checked_count(rings.size(), "rings");
 
-  std::vector<Vec3> points(targets.begin(), targets.end());
-  for (const VortexRing& ring : rings) {
-    points.insert(points.end(), ring.corners.begin(), ring.corners.end());
-  }
-  const LocalFrame frame = local_frame(points);
-  std::vector<float4> local_targets(targets.size());
-  std::vector<float4> local_normals(targets.size());
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    local_targets[i] = frame.point(targets[i], 0.0f);
-    local_normals[i] =
-        make_float4(static_cast<float>(normals[i].x), static_cast<float>(normals[i].y),
-                    static_cast<float>(normals[i].z), 0.0f);
-  }
-  const std::vector<float4> corners = ring_corners(rings, core, frame);
+  const FramedInfluenceInput input = framed_influence_input(targets, normals, rings, core);
 
   check(cudaSetDevice(device_), "cudaSetDevice");
-  const DeviceBuffer<float4> device_targets{std::span<const float4>(local_targets)};
-  const DeviceBuffer<float4> device_normals{std::span<const float4>(local_normals)};
-  const DeviceBuffer<float4> device_corners{std::span<const float4>(corners)};
+  const DeviceBuffer<float4> device_targets{std::span<const float4>(input.targets)};
+  const DeviceBuffer<float4> device_normals{std::span<const float4>(input.normals)};
+  const DeviceBuffer<float4> device_corners{std::span<const float4>(input.corners)};
   const DeviceBuffer<double> device_matrix(matrix.size());
   enqueue_influence_matrix(device_targets.data(), device_normals.data(), target_count,
                            device_corners.data(), ring_count, core, device_matrix.data(), nullptr);

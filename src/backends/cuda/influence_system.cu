@@ -80,39 +80,6 @@ cusolverDnHandle_t CusolverHandle::get() {
   return handle_;
 }
 
-namespace {
-
-/// The inputs of one influence_matrix call in that call's own local frame
-/// (the bounding box of the targets and those rings), so that the entries
-/// are those influence_matrix gives, to the bit.
-struct FramedInfluenceInput {
-  std::vector<float4> targets;
-  std::vector<float4> normals;
-  std::vector<float4> corners;
-};
-
-FramedInfluenceInput framed_influence_input(std::span<const Vec3> targets,
-                                            std::span<const Vec3> normals,
-                                            std::span<const VortexRing> rings,
-                                            VortexCoreModel core) {
-  std::vector<Vec3> points(targets.begin(), targets.end());
-  for (const VortexRing& ring : rings) {
-    points.insert(points.end(), ring.corners.begin(), ring.corners.end());
-  }
-  const LocalFrame frame = local_frame(points);
-  FramedInfluenceInput input;
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    input.targets.push_back(frame.point(targets[i], 0.0f));
-    input.normals.push_back(make_float4(static_cast<float>(normals[i].x),
-                                        static_cast<float>(normals[i].y),
-                                        static_cast<float>(normals[i].z), 0.0f));
-  }
-  input.corners = ring_corners(rings, core, frame);
-  return input;
-}
-
-}  // namespace
-
 double CudaBackend::solve_influence_system(const InfluenceSystem& system,
                                            std::span<double> solution) const {
   check_influence_system(system, solution.size());
