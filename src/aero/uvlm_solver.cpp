@@ -60,6 +60,7 @@ void UvlmSolver::advance() {
   // Each stage ends with a lap of the stopwatch (UvlmStageTimes), so the
   // stages add up to the whole step.
   stopwatch_.restart();
+  last_step_work_ = {};
   // The wake moves from t_{n-1} to t_n with the velocities of the state at t_{n-1}.
   convect_wakes();
   ++steps_done_;
@@ -70,6 +71,9 @@ void UvlmSolver::advance() {
   stopwatch_.lap(stage_times_.surfaces_and_shedding);
   solve_circulation();
   compute_loads();
+  biot_savart_work_.wake_velocity += last_step_work_.wake_velocity;
+  biot_savart_work_.wake_right_hand_side += last_step_work_.wake_right_hand_side;
+  biot_savart_work_.loads += last_step_work_.loads;
 }
 
 void UvlmSolver::place_surfaces() {
@@ -85,7 +89,14 @@ double UvlmSolver::wake_core_radius(double circulation, double age) const {
                             problem_.fluid.kinematic_viscosity);
 }
 
-std::vector<backends::VortexSegment> UvlmSolver::all_segments(Observer observer) const {
+std::size_t UvlmSolver::vortex_segment_count() const {
+  std::vector<backends::VortexSegment> segments;
+  all_segments(Observer::any, segments);
+  return segments.size();
+}
+
+void UvlmSolver::all_segments(Observer observer,
+                              std::vector<backends::VortexSegment>& segments) const {
   // Surface-wake interaction core (docs/theory.md): a floor on the cores of
   // the lattice that the observer is not part of. The buffer row (wake ring
   // row 0) belongs to the bound lattice here: the solve ties it to the
@@ -93,17 +104,20 @@ std::vector<backends::VortexSegment> UvlmSolver::all_segments(Observer observer)
   const double interaction = problem_.wake.core.interaction_radius;
   const double bound_floor = observer == Observer::wake ? interaction : 0.0;
   const double wake_floor = observer == Observer::surface ? interaction : 0.0;
-  std::vector<backends::VortexSegment> segments;
+  segments.clear();
+  std::vector<Vec3> nodes;
+  std::vector<double> circulation;
   for (std::size_t s = 0; s < surfaces_.size(); ++s) {
     const BoundSurface& surface = surfaces_[s];
     const Wake& wake = wakes_[s];
     // One lattice from the leading edge to the end of the wake: wake node row
     // 0 coincides with the bound rings' trailing edge, so the Kutta condition
     // shows as a zero net circulation on that edge.
-    std::vector<Vec3> nodes = surface.inertial().ring_nodes;
+    const std::span<const Vec3> ring_nodes = surface.inertial().ring_nodes;
+    nodes.assign(ring_nodes.begin(), ring_nodes.end());
     const std::span<const Vec3> wake_nodes = wake.nodes();
     nodes.insert(nodes.end(), wake_nodes.begin() + surface.columns() + 1, wake_nodes.end());
-    std::vector<double> circulation = circulation_[s];
+    circulation.assign(circulation_[s].begin(), circulation_[s].end());
     const std::span<const double> wake_rings = wake.ring_circulation();
     circulation.insert(circulation.end(), wake_rings.begin(), wake_rings.end());
     const RingGrid grid{surface.rows() + wake.ring_rows(), surface.columns(), nodes, circulation};
@@ -122,11 +136,10 @@ std::vector<backends::VortexSegment> UvlmSolver::all_segments(Observer observer)
         },
         segments);
   }
-  return segments;
 }
 
-std::vector<backends::VortexSegment> UvlmSolver::known_wake_segments() const {
-  std::vector<backends::VortexSegment> segments;
+void UvlmSolver::known_wake_segments(std::vector<backends::VortexSegment>& segments) const {
+  segments.clear();
   for (const Wake& wake : wakes_) {
     append_lattice_segments(
         wake.grid(1),
@@ -136,7 +149,6 @@ std::vector<backends::VortexSegment> UvlmSolver::known_wake_segments() const {
         },
         segments);
   }
-  return segments;
 }
 
 void UvlmSolver::solve_circulation() {
@@ -186,10 +198,11 @@ void UvlmSolver::solve_circulation() {
   }
   stopwatch_.lap(stage_times_.influence_matrix);
 
-  const std::vector<backends::VortexSegment> wake_segments = known_wake_segments();
+  known_wake_segments(segments_);
   stopwatch_.lap(stage_times_.segment_assembly);
   std::vector<Vec3> wake_velocity(unknowns);
-  backend_.induced_velocities(collocation, wake_segments, problem_.wake.core.model, wake_velocity);
+  backend_.induced_velocities(collocation, segments_, problem_.wake.core.model, wake_velocity);
+  last_step_work_.wake_right_hand_side = collocation.size() * segments_.size();
   Eigen::VectorXd right_hand_side(rows);
   for (std::size_t i = 0; i < unknowns; ++i) {
     // Velocity of the air relative to the moving collocation point.
@@ -230,7 +243,7 @@ void UvlmSolver::solve_circulation() {
 }
 
 void UvlmSolver::compute_loads() {
-  const std::vector<backends::VortexSegment> segments = all_segments(Observer::surface);
+  all_segments(Observer::surface, segments_);
   stopwatch_.lap(stage_times_.segment_assembly);
   const double density = problem_.fluid.density;
   const double time_step = problem_.time.time_step;
@@ -238,29 +251,23 @@ void UvlmSolver::compute_loads() {
   loads_.time = time();
   loads_.moment_point = body_state_.point_to_inertial(problem_.moment_point_body);
 
+  // Kutta–Joukowski on each bound segment: F = rho Gamma_net (V x l), with V
+  // the air velocity relative to the segment at its midpoint, induced by all
+  // vortices (Simpson, Palacios & Murua 2013; it carries the induced drag).
+  // The trailing-edge segment carries no net circulation and is left out;
+  // a chordwise segment between two strips gives each half of its force.
+  // The midpoints of every surface go to the back-end in one call, so that
+  // the segments cross to a device once a step, not once a surface.
+  std::vector<backends::VortexSegment> force_segments;
+  std::vector<std::pair<int, int>> segment_strips;
+  std::vector<std::size_t> surface_first_segment;
   for (std::size_t s = 0; s < surfaces_.size(); ++s) {
+    surface_first_segment.push_back(force_segments.size());
     const BoundSurface& surface = surfaces_[s];
     const RingGeometry& geometry = surface.inertial();
     const std::vector<double>& gamma = circulation_[s];
-    const std::vector<double>& gamma_before = previous_circulation_[s];
     const int rows = surface.rows();
     const int columns = surface.columns();
-
-    SurfaceLoads surface_loads;
-    surface_loads.strips.resize(static_cast<std::size_t>(columns));
-    const auto add_force = [&](int strip, const Vec3& force, const Vec3& point) {
-      surface_loads.strips[static_cast<std::size_t>(strip)].force += force;
-      surface_loads.force += force;
-      surface_loads.moment += cross(point - loads_.moment_point, force);
-    };
-
-    // Kutta–Joukowski on each bound segment: F = rho Gamma_net (V x l), with V
-    // the air velocity relative to the segment at its midpoint, induced by all
-    // vortices (Simpson, Palacios & Murua 2013; it carries the induced drag).
-    // The trailing-edge segment carries no net circulation and is left out;
-    // a chordwise segment between two strips gives each half of its force.
-    std::vector<backends::VortexSegment> force_segments;
-    std::vector<std::pair<int, int>> segment_strips;
     const auto gamma_at = [&](int i, int j) {
       return (i < 0 || i >= rows || j < 0 || j >= columns) ? 0.0 : gamma[surface.panel_index(i, j)];
     };
@@ -279,13 +286,32 @@ void UvlmSolver::compute_loads() {
         segment_strips.emplace_back(std::max(j - 1, 0), std::min(j, columns - 1));
       }
     }
-    std::vector<Vec3> midpoints(force_segments.size());
-    for (std::size_t k = 0; k < force_segments.size(); ++k) {
-      midpoints[k] = 0.5 * (force_segments[k].start + force_segments[k].end);
-    }
-    std::vector<Vec3> induced(midpoints.size());
-    backend_.induced_velocities(midpoints, segments, problem_.wake.core.model, induced);
-    for (std::size_t k = 0; k < force_segments.size(); ++k) {
+  }
+  surface_first_segment.push_back(force_segments.size());
+  std::vector<Vec3> midpoints(force_segments.size());
+  for (std::size_t k = 0; k < force_segments.size(); ++k) {
+    midpoints[k] = 0.5 * (force_segments[k].start + force_segments[k].end);
+  }
+  std::vector<Vec3> induced(midpoints.size());
+  backend_.induced_velocities(midpoints, segments_, problem_.wake.core.model, induced);
+  last_step_work_.loads = midpoints.size() * segments_.size();
+
+  for (std::size_t s = 0; s < surfaces_.size(); ++s) {
+    const BoundSurface& surface = surfaces_[s];
+    const RingGeometry& geometry = surface.inertial();
+    const std::vector<double>& gamma = circulation_[s];
+    const std::vector<double>& gamma_before = previous_circulation_[s];
+    const int rows = surface.rows();
+    const int columns = surface.columns();
+
+    SurfaceLoads surface_loads;
+    surface_loads.strips.resize(static_cast<std::size_t>(columns));
+    const auto add_force = [&](int strip, const Vec3& force, const Vec3& point) {
+      surface_loads.strips[static_cast<std::size_t>(strip)].force += force;
+      surface_loads.force += force;
+      surface_loads.moment += cross(point - loads_.moment_point, force);
+    };
+    for (std::size_t k = surface_first_segment[s]; k < surface_first_segment[s + 1]; ++k) {
       const backends::VortexSegment& segment = force_segments[k];
       const Vec3 relative_flow = problem_.fluid.freestream_inertial -
                                  surface_states_[s].velocity_of_point(midpoints[k]) + induced[k];
@@ -332,9 +358,8 @@ void UvlmSolver::compute_loads() {
 
 void UvlmSolver::convect_wakes() {
   const bool free = problem_.wake.model == WakeModel::free;
-  std::vector<backends::VortexSegment> segments;
   if (free) {
-    segments = all_segments(Observer::wake);
+    all_segments(Observer::wake, segments_);
     stopwatch_.lap(stage_times_.segment_assembly);
   }
   std::vector<Vec3> targets;
@@ -343,7 +368,8 @@ void UvlmSolver::convect_wakes() {
   }
   std::vector<Vec3> velocities(targets.size(), Vec3{});
   if (free) {
-    backend_.induced_velocities(targets, segments, problem_.wake.core.model, velocities);
+    backend_.induced_velocities(targets, segments_, problem_.wake.core.model, velocities);
+    last_step_work_.wake_velocity = targets.size() * segments_.size();
   }
   for (Vec3& velocity : velocities) {
     velocity += problem_.fluid.freestream_inertial;

@@ -305,6 +305,14 @@ TEST(UvlmStageTimes, TheRunSummaryReportsEveryStageAndTheLinearSolves) {
     sum += stages.at(std::string(stage)).get<double>();
   }
   EXPECT_LE(sum, summary.wall_time);
+  // The Biot–Savart work of the run and of its last step (BiotSavartWork).
+  const nlohmann::json& biot_savart = json.at("run").at("biot_savart");
+  for (const char* stage : {"wake_velocity", "wake_right_hand_side", "loads"}) {
+    const long run = biot_savart.at("interactions").at(stage).get<long>();
+    const long last = biot_savart.at("last_step_interactions").at(stage).get<long>();
+    EXPECT_GT(last, 0) << stage;
+    EXPECT_LT(last, run) << stage;
+  }
   const nlohmann::json& solves = json.at("run").at("linear_solve");
   EXPECT_EQ(solves.at("method"), "refined_lu");
   EXPECT_GE(solves.at("factorisations").get<long>(), 1);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "rotornoise/aero/biot_savart_work.hpp"
 #include "rotornoise/aero/bound_surface.hpp"
 #include "rotornoise/aero/lattice_snapshot.hpp"
 #include "rotornoise/aero/refined_lu_solver.hpp"
@@ -99,7 +100,7 @@ class UvlmSolver {
   void advance();
   /// Number of vortex segments the lattices and wakes are made of now (edges
   /// with non-zero net circulation): the source count of every Biot–Savart sum.
-  std::size_t vortex_segment_count() const { return all_segments().size(); }
+  std::size_t vortex_segment_count() const;
   /// Loads of the last step.
   const StepLoads& loads() const { return loads_; }
   /// Surfaces and wakes at the last step, for output.
@@ -107,6 +108,10 @@ class UvlmSolver {
   /// Wall-clock seconds spent in each stage of advance(), summed over all
   /// steps done (the constructor's placement excluded).
   const UvlmStageTimes& stage_times() const { return stage_times_; }
+  /// Target–segment interactions asked of the back-end, summed over the steps
+  /// done, and those of the last step alone (whose count the wake's size sets).
+  const BiotSavartWork& biot_savart_work() const { return biot_savart_work_; }
+  const BiotSavartWork& last_step_biot_savart_work() const { return last_step_work_; }
   /// Factorisations, refinement iterations and residuals of the linear solves so far.
   const LinearSolveStatistics& linear_solve_statistics() const {
     return problem_.linear_solve.method == LinearSolveMethod::backend_lu
@@ -121,13 +126,14 @@ class UvlmSolver {
   /// Who looks at the segments: the interaction core (VortexCoreSettings::
   /// interaction_radius) floors the cores of the other kind of lattice.
   enum class Observer { any, surface, wake };
-  /// Every vortex segment of the bound lattices and wakes (after the solve).
-  /// Seen from the surfaces, the wake segments behind the buffer rows take at
-  /// least the interaction core; seen from the wake, the bound segments do.
-  std::vector<backends::VortexSegment> all_segments(Observer observer = Observer::any) const;
-  /// Segments of the wakes without their buffer rows (known before the solve),
-  /// as seen from the surfaces' collocation points.
-  std::vector<backends::VortexSegment> known_wake_segments() const;
+  /// Replaces `segments` with every vortex segment of the bound lattices and
+  /// wakes (after the solve). Seen from the surfaces, the wake segments behind
+  /// the buffer rows take at least the interaction core; seen from the wake,
+  /// the bound segments do.
+  void all_segments(Observer observer, std::vector<backends::VortexSegment>& segments) const;
+  /// Replaces `segments` with the segments of the wakes without their buffer
+  /// rows (known before the solve), as seen from the surfaces' collocation points.
+  void known_wake_segments(std::vector<backends::VortexSegment>& segments) const;
   double wake_core_radius(double circulation, double age) const;
 
   UvlmProblem problem_;
@@ -151,7 +157,13 @@ class UvlmSolver {
   Eigen::VectorXd solution_;
   InfluenceMatrix influence_;
   std::vector<double> buffer_influence_;  // assemble_influence_system's Kutta block
+  // The segment list of each Biot–Savart call, its storage kept between
+  // calls: a fresh list of some 1e5 segments (6 MB) three times a step cost
+  // more in page faults than in filling it.
+  std::vector<backends::VortexSegment> segments_;
   UvlmStageTimes stage_times_;
+  BiotSavartWork biot_savart_work_;
+  BiotSavartWork last_step_work_;
   StageStopwatch stopwatch_;
 };
 
