@@ -60,7 +60,7 @@ void UvlmSolver::advance() {
   // Each stage ends with a lap of the stopwatch (UvlmStageTimes), so the
   // stages add up to the whole step.
   stopwatch_.restart();
-  last_step_work_ = {};
+  last_step_biot_savart_work_ = {};
   // The wake moves from t_{n-1} to t_n with the velocities of the state at t_{n-1}.
   convect_wakes();
   ++steps_done_;
@@ -71,9 +71,9 @@ void UvlmSolver::advance() {
   stopwatch_.lap(stage_times_.surfaces_and_shedding);
   solve_circulation();
   compute_loads();
-  biot_savart_work_.wake_velocity += last_step_work_.wake_velocity;
-  biot_savart_work_.wake_right_hand_side += last_step_work_.wake_right_hand_side;
-  biot_savart_work_.loads += last_step_work_.loads;
+  biot_savart_work_.wake_velocity += last_step_biot_savart_work_.wake_velocity;
+  biot_savart_work_.wake_right_hand_side += last_step_biot_savart_work_.wake_right_hand_side;
+  biot_savart_work_.loads += last_step_biot_savart_work_.loads;
 }
 
 void UvlmSolver::place_surfaces() {
@@ -202,7 +202,7 @@ void UvlmSolver::solve_circulation() {
   stopwatch_.lap(stage_times_.segment_assembly);
   std::vector<Vec3> wake_velocity(unknowns);
   backend_.induced_velocities(collocation, segments_, problem_.wake.core.model, wake_velocity);
-  last_step_work_.wake_right_hand_side = collocation.size() * segments_.size();
+  last_step_biot_savart_work_.wake_right_hand_side = collocation.size() * segments_.size();
   Eigen::VectorXd right_hand_side(rows);
   for (std::size_t i = 0; i < unknowns; ++i) {
     // Velocity of the air relative to the moving collocation point.
@@ -257,7 +257,8 @@ void UvlmSolver::compute_loads() {
   // The trailing-edge segment carries no net circulation and is left out;
   // a chordwise segment between two strips gives each half of its force.
   // The midpoints of every surface go to the back-end in one call, so that
-  // the segments cross to a device once a step, not once a surface.
+  // the loads' segment list is copied to a device (or made into a tree) once,
+  // not once a surface.
   std::vector<backends::VortexSegment> force_segments;
   std::vector<std::pair<int, int>> segment_strips;
   std::vector<std::size_t> surface_first_segment;
@@ -294,7 +295,7 @@ void UvlmSolver::compute_loads() {
   }
   std::vector<Vec3> induced(midpoints.size());
   backend_.induced_velocities(midpoints, segments_, problem_.wake.core.model, induced);
-  last_step_work_.loads = midpoints.size() * segments_.size();
+  last_step_biot_savart_work_.loads = midpoints.size() * segments_.size();
 
   for (std::size_t s = 0; s < surfaces_.size(); ++s) {
     const BoundSurface& surface = surfaces_[s];
@@ -369,7 +370,7 @@ void UvlmSolver::convect_wakes() {
   std::vector<Vec3> velocities(targets.size(), Vec3{});
   if (free) {
     backend_.induced_velocities(targets, segments_, problem_.wake.core.model, velocities);
-    last_step_work_.wake_velocity = targets.size() * segments_.size();
+    last_step_biot_savart_work_.wake_velocity = targets.size() * segments_.size();
   }
   for (Vec3& velocity : velocities) {
     velocity += problem_.fluid.freestream_inertial;

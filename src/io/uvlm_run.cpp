@@ -510,16 +510,6 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
   for (const auto& [stage, seconds] : solver.stage_times().named()) {
     json.set("run.stage_wall_time_s." + std::string(stage), seconds);
   }
-  // Target–segment interactions (BiotSavartWork): with the stage times, the
-  // rate the back-end reached; the last step's, the direct sum's work a step
-  // once the wake is full.
-  const auto set_work = [&](const std::string& key, const aero::BiotSavartWork& work) {
-    json.set(key + ".wake_velocity", static_cast<long>(work.wake_velocity));
-    json.set(key + ".wake_right_hand_side", static_cast<long>(work.wake_right_hand_side));
-    json.set(key + ".loads", static_cast<long>(work.loads));
-  };
-  set_work("run.biot_savart.interactions", solver.biot_savart_work());
-  set_work("run.biot_savart.last_step_interactions", solver.last_step_biot_savart_work());
   const aero::LinearSolveStatistics& solves = solver.linear_solve_statistics();
   json.set("run.linear_solve.method", aero::to_string(solver.problem().linear_solve.method));
   json.set("run.biot_savart.summation", backends::to_string(definition.biot_savart.summation));
@@ -530,6 +520,17 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
   json.set("run.linear_solve.factorisations", solves.factorisations);
   json.set("run.linear_solve.refinement_iterations", solves.refinement_iterations);
   json.set("run.linear_solve.largest_relative_residual", solves.largest_relative_residual);
+  // Target–segment interactions (BiotSavartWork): with the stage times, the
+  // rate the back-end reached; the last step's, the direct sum's work a step
+  // once the wake is full. With the tree code these are the pairs a direct
+  // sum would take, not the work done.
+  const auto set_work = [&](const std::string& key, const aero::BiotSavartWork& work) {
+    json.set(key + ".wake_velocity", static_cast<long>(work.wake_velocity));
+    json.set(key + ".wake_right_hand_side", static_cast<long>(work.wake_right_hand_side));
+    json.set(key + ".loads", static_cast<long>(work.loads));
+  };
+  set_work("run.biot_savart.interactions", solver.biot_savart_work());
+  set_work("run.biot_savart.last_step_interactions", solver.last_step_biot_savart_work());
   json.set("reference.area_m2", reference.area);
   json.set("reference.span_m", reference.span);
   json.set("reference.chord_m", reference.chord);

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <vector>
 
+#include "rotornoise/aero/lattice_segments.hpp"
 #include "rotornoise/aero/uvlm_solver.hpp"
 #include "rotornoise/backends/backend.hpp"
 #include "rotornoise/io/case_file.hpp"
@@ -43,6 +45,17 @@ std::uint64_t panel_count(const aero::UvlmSolver& solver) {
   return count;
 }
 
+// Edges of non-zero net circulation of every wake behind its buffer row,
+// counted by the lattice's own segment rule (lattice_segments.hpp).
+std::uint64_t known_wake_segment_count(const aero::UvlmSolver& solver) {
+  std::vector<backends::VortexSegment> segments;
+  for (const aero::Wake& wake : solver.wakes()) {
+    aero::append_lattice_segments(
+        wake.grid(1), [](aero::EdgeDirection, int, double) { return 0.0; }, segments);
+  }
+  return segments.size();
+}
+
 TEST(UvlmBiotSavartWork, CountsTargetsTimesSegmentsOfEachStageAndSumsThem) {
   const auto backend = backends::make_backend(backends::BackendKind::cpu);
   aero::UvlmSolver solver(
@@ -59,11 +72,11 @@ TEST(UvlmBiotSavartWork, CountsTargetsTimesSegmentsOfEachStageAndSumsThem) {
     EXPECT_EQ(step.wake_velocity, convected) << "step " << solver.steps_done();
     EXPECT_EQ(step.loads, bound_segment_midpoint_count(solver) * solver.vortex_segment_count())
         << "step " << solver.steps_done();
-    // The known wake is the wake without its buffer rows: fewer segments than
-    // all, and none before the second row is shed.
-    EXPECT_LT(step.wake_right_hand_side, panel_count(solver) * solver.vortex_segment_count());
+    // The known wake: every wake without its buffer row.
+    EXPECT_EQ(step.wake_right_hand_side, panel_count(solver) * known_wake_segment_count(solver))
+        << "step " << solver.steps_done();
     if (solver.steps_done() == 1) {
-      EXPECT_EQ(step.wake_right_hand_side, 0u);
+      EXPECT_EQ(step.wake_right_hand_side, 0u);  // one ring row shed: the buffer alone
     } else {
       EXPECT_GT(step.wake_right_hand_side, 0u) << "step " << solver.steps_done();
     }

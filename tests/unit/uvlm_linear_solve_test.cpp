@@ -286,7 +286,7 @@ TEST(UvlmStageTimes, StagesAreNonNegativeAndAddUpToAtMostTheWallTimeOfTheRun) {
   EXPECT_LE(sum, wall);
 }
 
-TEST(UvlmStageTimes, TheRunSummaryReportsEveryStageAndTheLinearSolves) {
+TEST(UvlmStageTimes, TheRunSummaryReportsEveryStageTheBiotSavartWorkAndTheLinearSolves) {
   namespace fs = std::filesystem;
   const fs::path folder = fs::temp_directory_path() / "rotornoise_uvlm_stage_times_test";
   fs::remove_all(folder);

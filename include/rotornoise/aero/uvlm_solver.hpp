@@ -99,7 +99,8 @@ class UvlmSolver {
   /// Advances one time step.
   void advance();
   /// Number of vortex segments the lattices and wakes are made of now (edges
-  /// with non-zero net circulation): the source count of every Biot–Savart sum.
+  /// with non-zero net circulation): the source count of the wake-velocity and
+  /// loads sums (the right-hand side's sees only the known wake).
   std::size_t vortex_segment_count() const;
   /// Loads of the last step.
   const StepLoads& loads() const { return loads_; }
@@ -108,10 +109,10 @@ class UvlmSolver {
   /// Wall-clock seconds spent in each stage of advance(), summed over all
   /// steps done (the constructor's placement excluded).
   const UvlmStageTimes& stage_times() const { return stage_times_; }
-  /// Target–segment interactions asked of the back-end, summed over the steps
-  /// done, and those of the last step alone (whose count the wake's size sets).
+  /// Target–segment interactions asked of the back-end, summed over the steps done.
   const BiotSavartWork& biot_savart_work() const { return biot_savart_work_; }
-  const BiotSavartWork& last_step_biot_savart_work() const { return last_step_work_; }
+  /// Target–segment interactions of the last step alone (set by the wake's size).
+  const BiotSavartWork& last_step_biot_savart_work() const { return last_step_biot_savart_work_; }
   /// Factorisations, refinement iterations and residuals of the linear solves so far.
   const LinearSolveStatistics& linear_solve_statistics() const {
     return problem_.linear_solve.method == LinearSolveMethod::backend_lu
@@ -163,7 +164,7 @@ class UvlmSolver {
   std::vector<backends::VortexSegment> segments_;
   UvlmStageTimes stage_times_;
   BiotSavartWork biot_savart_work_;
-  BiotSavartWork last_step_work_;
+  BiotSavartWork last_step_biot_savart_work_;
   StageStopwatch stopwatch_;
 };
 

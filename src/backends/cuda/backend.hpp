@@ -282,6 +282,7 @@ struct FramedInfluenceInput {
   std::vector<float4> normals;
   std::vector<float4> corners;
 };
+/// `normals` has one entry per target; targets and rings are not both empty.
 FramedInfluenceInput framed_influence_input(std::span<const Vec3> targets,
                                             std::span<const Vec3> normals,
                                             std::span<const VortexRing> rings,
