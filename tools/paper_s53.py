@@ -15,10 +15,8 @@ decelerating"). With --figures it writes paper-s53-oaspl-dba.png (OASPL-dBA
 against time at the three microphones, both paths: the paper's Figure 23) and
 paper-s53-ct.png (CT against normalised manoeuvre time: Figure 18).
 
-Times: every history is put on the case's own clock (the flight path's time,
-the centre microphone overflown at t = 0 on both paths) by adding the
-observer's start to the metrics' record times, which count from the first
-sample.
+Times: the metrics' record times are the observers' own clock, the flight
+path's time (the centre microphone overflown at t = 0 on both paths).
 """
 import argparse
 import csv
@@ -43,7 +41,6 @@ def read_csv(path):
 def load(folder):
     with open(os.path.join(folder, "case.toml"), "rb") as f:
         case = tomllib.load(f)
-    starts = {o["name"]: o["start"] for o in case.get("observer", [])}
     out = os.path.join(folder, "out")
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
@@ -54,7 +51,7 @@ def load(folder):
             levels = json.load(f)["observers"][mic]
         header, rows = read_csv(os.path.join(base, "metrics.csv"))
         column = header.index(f"{mic} OASPL_A [dBA]")
-        history = [(row[0] + starts[mic], row[column]) for row in rows]
+        history = [(row[0], row[column]) for row in rows]
         mics[mic] = {"levels": levels, "history": history}
     header, rows = read_csv(os.path.join(out, "rotor_main.csv"))
     ct = [(row[0], row[header.index("CT [-]")]) for row in rows]
@@ -117,7 +114,7 @@ def figures(certification, optimised, means, folder):
             t, level = zip(*run["mics"][mic]["history"])
             axis.plot(t, level, style, label=label)
         axis.set_title(mic)
-        axis.set_xlabel("time [s] (centre microphone overflown at 0)")
+        axis.set_xlabel("time [s] (centre microphone overflown at 0 s)")
         axis.grid(True, alpha=0.3)
     axes[0].set_ylabel("OASPL-A [dBA], 0.5 s records")
     axes[0].legend()

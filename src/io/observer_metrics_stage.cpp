@@ -37,8 +37,10 @@ std::vector<ObserverNoiseResult> write_observer_metrics(
     entry.oaspl_max = *std::max_element(result.history.oaspl.begin(), result.history.oaspl.end());
     entry.la_max = result.exposure.la_max;
     entry.sel = result.exposure.sel;
+    entry.sel_interval_complete = result.exposure.range.complete();
     if (result.epnl) {
       entry.epnl = result.epnl->epnl;
+      entry.epnl_interval_complete = result.epnl->range.complete();
     }
     if (const auto& check = options.certification) {
       entry.limit = metrics::helicopter_noise_limit(check->standard, check->procedure,
@@ -50,6 +52,10 @@ std::vector<ObserverNoiseResult> write_observer_metrics(
     json.set(key + "LAmax_dBA", entry.la_max);
     json.set(key + "SEL_dBA", entry.sel);
     json.set(key + "EPNL_EPNdB", entry.epnl.value_or(missing));
+    json.set(key + "SEL_interval_complete", entry.sel_interval_complete);
+    if (entry.epnl) {
+      json.set(key + "EPNL_interval_complete", entry.epnl_interval_complete);
+    }
     if (entry.limit) {
       json.set(key + "limit_EPNdB", *entry.limit);
       json.set(key + "margin_EPNdB", entry.epnl ? *entry.epnl - *entry.limit : missing);

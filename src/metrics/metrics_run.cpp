@@ -231,6 +231,9 @@ void write_summary(const std::filesystem::path& path, const MetricsRunOptions& o
     json.set(key + "SEL_dBA", result.exposure.sel);
     json.set(key + "SEL_from_s", time_of(result.exposure.range.first));
     json.set(key + "SEL_to_s", time_of(result.exposure.range.last));
+    // False: the record cuts the 10 dB-down interval short (RecordRange), so
+    // the level summed over it is a lower bound.
+    json.set(key + "SEL_interval_complete", result.exposure.range.complete());
     const bool has_epnl = result.epnl.has_value();
     const EffectivePerceivedNoise e = has_epnl ? *result.epnl : EffectivePerceivedNoise{};
     const auto value = [&](double v) { return has_epnl ? v : not_available; };
@@ -241,6 +244,9 @@ void write_summary(const std::filesystem::path& path, const MetricsRunOptions& o
     json.set(key + "band_sharing_adjustment_dB", value(e.band_sharing_adjustment));
     json.set(key + "duration_correction_dB", value(e.duration_correction));
     json.set(key + "EPNL_EPNdB", value(e.epnl));
+    if (has_epnl) {
+      json.set(key + "EPNL_interval_complete", e.range.complete());
+    }
     if (options.blade_passage_frequency) {
       json.set(key + "BVISPL_dB",
                bvi_sound_pressure_level(result.spectrum, *options.blade_passage_frequency));

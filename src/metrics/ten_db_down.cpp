@@ -26,6 +26,8 @@ RecordRange ten_db_down_range(std::span<const double> levels) {
                static_cast<std::size_t>(std::find_if(levels.rbegin(), levels.rend(),
                                                      [&](double l) { return l >= threshold; }) -
                                         levels.rbegin());
+  range.cut_at_start = range.first == 0;
+  range.cut_at_end = range.last == levels.size() - 1;
   // A36.4.5.5: when the 10 dB-down points fall between records, the records
   // closest to PNLTM - 10 dB bound the interval.
   if (range.first > 0 && distance(range.first - 1) < distance(range.first)) {

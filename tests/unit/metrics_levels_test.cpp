@@ -75,6 +75,28 @@ TEST(MetricsTenDbDown, PicksRecordsClosestToTheThreshold) {
   EXPECT_EQ(range.last, 5u);
 }
 
+TEST(MetricsTenDbDown, SaysWhenTheRecordCutsTheEventShort) {
+  // Inside: both neighbours of the interval are below 80 dB, even when the
+  // closest-record rule moves an end onto the record's first or last record.
+  const std::vector<double> inside{79.0, 83.0, 90.0, 85.0, 79.5};
+  const RecordRange closed = ten_db_down_range(inside);
+  EXPECT_EQ(closed.first, 0u);  // 79 is closer to 80 than 83
+  EXPECT_EQ(closed.last, 4u);
+  EXPECT_TRUE(closed.complete());
+  // The first record is at 82 >= 80: the event began before the record.
+  const RecordRange early = ten_db_down_range(std::vector<double>{82.0, 90.0, 85.0, 60.0});
+  EXPECT_TRUE(early.cut_at_start);
+  EXPECT_FALSE(early.cut_at_end);
+  EXPECT_FALSE(early.complete());
+  // The last record is still at 88: the event goes on after it.
+  const RecordRange late = ten_db_down_range(std::vector<double>{60.0, 90.0, 88.0});
+  EXPECT_FALSE(late.cut_at_start);
+  EXPECT_TRUE(late.cut_at_end);
+  // A record wholly within 10 dB of its maximum is cut at both ends.
+  const RecordRange flat = ten_db_down_range(std::vector<double>(5, 72.5));
+  EXPECT_TRUE(flat.cut_at_start && flat.cut_at_end);
+}
+
 TEST(MetricsTenDbDown, KeepsDipsBetweenTheCrossings) {
   // The interval runs from the first crossing to the last, dips included.
   const std::vector<double> levels{50.0, 85.0, 70.0, 90.0, 50.0, 82.0, 40.0};

@@ -139,6 +139,14 @@ TEST_F(MetricsRunTest, WritesTheResultsFolder) {
   EXPECT_NEAR(pnltm[0], 93.9794 + 20.0 / 3.0, 0.01);
   EXPECT_NEAR(pnltm[1], 73.9794 + 20.0 / 3.0, 0.01);
   EXPECT_EQ(json_numbers(summary_text, "EPNL_EPNdB").size(), 2u);
+  // Steady tones stay at their maximum to both ends of the record: every
+  // 10 dB-down interval is cut short, and the summary says so.
+  std::size_t cut = 0;
+  for (std::size_t at = summary_text.find("_interval_complete\": false"); at != std::string::npos;
+       at = summary_text.find("_interval_complete\": false", at + 1)) {
+    ++cut;
+  }
+  EXPECT_EQ(cut, 4u);  // SEL and EPNL of each observer
 }
 
 TEST_F(MetricsRunTest, SettingsThatDoNotFitAreInputErrors) {

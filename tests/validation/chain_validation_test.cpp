@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -219,6 +220,16 @@ TEST_F(ChainValidation, OneRunWritesNoiseMetricsAndAReportThatMatchTheStandalone
   const std::string standalone_total = standalone.substr(standalone.find("\"total\": {"));
   for (const char* key : {"LAmax_dBA", "SEL_dBA", "OASPL_max_dB", "EPNL_EPNdB"}) {
     EXPECT_NEAR(json_number(chain, key), json_number(standalone_total, key), 1e-6) << key;
+  }
+  // The terminal warns of an observer whose record cuts its 10 dB-down
+  // interval short exactly when the summary says so.
+  const nlohmann::json noise = nlohmann::json::parse(chain).at("results").at("noise");
+  for (const auto& [observer, levels] : noise.items()) {
+    const bool complete = levels.at("SEL_interval_complete").get<bool>() &&
+                          levels.value("EPNL_interval_complete", true);
+    EXPECT_EQ(run.output.find("warning: observer " + observer + ":") == std::string::npos, complete)
+        << observer << "\n"
+        << run.output;
   }
   // The report opens offline: no reference to anything outside the file.
   const std::string report = read_text(out / "report.html");

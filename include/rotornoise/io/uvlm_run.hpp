@@ -45,6 +45,10 @@ struct RunSummary {
     double sel = 0.0;             ///< dBA
     std::optional<double> epnl;   ///< EPNdB; none below 22.4 kHz sampling
     std::optional<double> limit;  ///< EPNdB, with a certification procedure
+    /// The record holds the whole 10 dB-down interval of the A-weighted level
+    /// (SEL) and of PNLT (EPNL); when not, that level is a lower bound.
+    bool sel_interval_complete = true;
+    bool epnl_interval_complete = true;
   };
   std::vector<ObserverNoise> noise;
 };

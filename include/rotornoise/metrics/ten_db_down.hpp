@@ -18,6 +18,14 @@ struct RecordRange {
   std::size_t first = 0;    ///< index of the first record inside
   std::size_t last = 0;     ///< index of the last record inside
   std::size_t maximum = 0;  ///< index of the (first) maximum
+  /// The first record is still at or above L_max - 10 dB: the event began
+  /// before the record did, so the interval (and an SEL or EPNL summed over
+  /// it) is cut short there, and the level is a lower bound.
+  bool cut_at_start = false;
+  /// Likewise at the last record: the event goes on after the record ends.
+  bool cut_at_end = false;
+  /// Both 10 dB-down points lie inside the record.
+  bool complete() const { return !cut_at_start && !cut_at_end; }
 };
 
 /// Throws std::invalid_argument for an empty history or one whose maximum
