@@ -5,9 +5,10 @@ three certification microphones (the paper's Figures 18, 23 and 24).
 
   tools/paper_s53.py --certification DIR --optimised DIR [--figures docs/figures]
 
-Each DIR holds a case.toml and the out/ folder of `rotornoise run` on it (or
-what tools/paper_device_runs.sh packs of it): out/summary.json,
-out/rotor_main.csv, out/metrics/<mic>/{summary.json,metrics.csv}. Prints a
+Each DIR is the results folder of `rotornoise run` (its summary.json names
+the case file), or a case folder of tools/paper_device_runs.sh: case.toml and
+what the script packs of out/ (summary.json, rotor_main.csv,
+metrics/<mic>/{summary.json,metrics.csv}). Prints a
 Markdown table of LAmax, SEL, PNLTM and EPNL per microphone for both paths
 and their differences, and the optimised run's CT along the manoeuvre
 (paper: "almost constant ... slightly increasing when the helicopter is
@@ -39,11 +40,20 @@ def read_csv(path):
 
 
 def load(folder):
-    with open(os.path.join(folder, "case.toml"), "rb") as f:
+    """A case folder of tools/paper_device_runs.sh (case.toml, out/) or the
+    results folder of `rotornoise run` (whose summary.json names its case)."""
+    if os.path.exists(os.path.join(folder, "case.toml")):
+        case_file = os.path.join(folder, "case.toml")
+        out = os.path.join(folder, "out")
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+    else:
+        out = folder
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        case_file = summary["case"]["file"]
+    with open(case_file, "rb") as f:
         case = tomllib.load(f)
-    out = os.path.join(folder, "out")
-    with open(os.path.join(out, "summary.json")) as f:
-        summary = json.load(f)
     mics = {}
     for mic in MICS:
         base = os.path.join(out, "metrics", mic)
