@@ -20,23 +20,14 @@ Times: the metrics' record times are the observers' own clock, the flight
 path's time (the centre microphone overflown at t = 0 on both paths).
 """
 import argparse
-import csv
 import json
 import os
 import sys
 import tomllib
 
-MICS = ["port", "centre", "starboard"]  # the paper's left, central and right microphones
+from paper_study import MICS, read_csv  # the §5.2 study's microphones and CSV reader
+
 MANOEUVRE_S = 23.4  # the paper's optimised manoeuvre, normalising its time axis
-
-
-def read_csv(path):
-    """Header names and float rows of a rotornoise CSV (lines starting # skipped)."""
-    with open(path) as f:
-        lines = [line for line in f if not line.startswith("#")]
-    reader = csv.reader(lines)
-    header = next(reader)
-    return header, [[float(v) for v in row] for row in reader if row]
 
 
 def load(folder):

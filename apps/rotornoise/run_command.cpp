@@ -55,7 +55,8 @@ void run(const RunArguments& arguments) {
       std::cout << ", EPNL not available (needs 22.4 kHz sampling)";
     }
     std::cout << "\n";
-    if (!observer.sel_interval_complete || (observer.epnl && !observer.epnl_interval_complete)) {
+    // epnl_interval_complete stays true without an EPNL.
+    if (!observer.sel_interval_complete || !observer.epnl_interval_complete) {
       std::cerr << "warning: observer " << observer.name
                 << ": the level is within 10 dB of its maximum at an end of the record, so"
                    " the 10 dB-down interval is cut short and SEL"

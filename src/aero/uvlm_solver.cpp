@@ -71,9 +71,7 @@ void UvlmSolver::advance() {
   stopwatch_.lap(stage_times_.surfaces_and_shedding);
   solve_circulation();
   compute_loads();
-  biot_savart_work_.wake_velocity += last_step_biot_savart_work_.wake_velocity;
-  biot_savart_work_.wake_right_hand_side += last_step_biot_savart_work_.wake_right_hand_side;
-  biot_savart_work_.loads += last_step_biot_savart_work_.loads;
+  biot_savart_work_ += last_step_biot_savart_work_;
 }
 
 void UvlmSolver::place_surfaces() {

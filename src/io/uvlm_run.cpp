@@ -525,9 +525,9 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
   // once the wake is full. With the tree code these are the pairs a direct
   // sum would take, not the work done.
   const auto set_work = [&](const std::string& key, const aero::BiotSavartWork& work) {
-    json.set(key + ".wake_velocity", static_cast<long>(work.wake_velocity));
-    json.set(key + ".wake_right_hand_side", static_cast<long>(work.wake_right_hand_side));
-    json.set(key + ".loads", static_cast<long>(work.loads));
+    for (const auto& [stage, interactions] : work.named()) {
+      json.set(key + "." + std::string(stage), static_cast<long>(interactions));
+    }
   };
   set_work("run.biot_savart.interactions", solver.biot_savart_work());
   set_work("run.biot_savart.last_step_interactions", solver.last_step_biot_savart_work());
