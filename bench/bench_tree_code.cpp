@@ -1,6 +1,9 @@
-// The Barnes–Hut tree code (backends/tree_biot_savart.hpp) against the cpu
-// direct sum on a wake-like geometry, N targets x N segments: where the tree
-// code starts to win (the crossover N) and what it costs in accuracy.
+// The Barnes–Hut tree codes against the direct sums of their back-ends on a
+// wake-like geometry, N targets x N segments: where each tree code starts to
+// win (the crossover N) and what it costs in accuracy. The cpu tree code
+// (backends/tree_biot_savart.hpp) against the cpu direct sum; with the cuda
+// back-end built, the cuda tree code (backends/cuda/tree_biot_savart.hpp)
+// against the cuda direct sum (benchmarks named cuda_*).
 //
 // Geometry: the edges of a ring-lattice wake of a two-bladed rotor (radius
 // 1 m), four revolutions of a contracting, descending helical sheet, each edge
@@ -27,6 +30,10 @@
 #include "rotornoise/backends/backend.hpp"
 #include "rotornoise/backends/tree_biot_savart.hpp"
 #include "rotornoise/core/constants.hpp"
+
+#if defined(ROTORNOISE_HAVE_CUDA_BACKEND)
+#include "backends/cuda/tree_biot_savart.hpp"
+#endif
 
 namespace {
 
@@ -98,6 +105,40 @@ void set_rate_counter(benchmark::State& state, std::size_t count) {
       benchmark::Counter(interactions, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+/// Accuracy on evenly spaced targets against the cpu direct sum, and the
+/// tree code's work per target.
+void set_accuracy_counters(benchmark::State& state, const Inputs& inputs,
+                           const std::vector<Vec3>& velocities, const TreeCodeCounts& counts) {
+  const std::size_t count = inputs.targets.size();
+  const std::size_t stride = std::max<std::size_t>(1, count / 2000);
+  std::vector<Vec3> sample;
+  std::vector<Vec3> approximate;
+  for (std::size_t i = 0; i < count; i += stride) {
+    sample.push_back(inputs.targets[i]);
+    approximate.push_back(velocities[i]);
+  }
+  std::vector<Vec3> exact(sample.size());
+  make_backend(BackendKind::cpu)
+      ->induced_velocities(sample, inputs.segments, VortexCoreModel::vatistas, exact);
+  double largest_error = 0.0;
+  double largest = 0.0;
+  double error_squares = 0.0;
+  double squares = 0.0;
+  for (std::size_t i = 0; i < sample.size(); ++i) {
+    const double e = norm(approximate[i] - exact[i]);
+    largest_error = std::max(largest_error, e);
+    largest = std::max(largest, norm(exact[i]));
+    error_squares += e * e;
+    squares += norm_squared(exact[i]);
+  }
+  state.counters["max_rel_error"] = largest_error / largest;
+  state.counters["rms_rel_error"] = std::sqrt(error_squares / squares);
+  state.counters["direct_per_target"] =
+      static_cast<double>(counts.direct_interactions) / static_cast<double>(count);
+  state.counters["cells_per_target"] =
+      static_cast<double>(counts.expansion_interactions) / static_cast<double>(count);
+}
+
 void direct_sum(benchmark::State& state) {
   const auto count = static_cast<std::size_t>(state.range(0));
   const Inputs inputs = helical_wake(count);
@@ -133,34 +174,7 @@ void tree_code(benchmark::State& state) {
   state.counters["build_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // Accuracy on evenly spaced targets against the cpu direct sum.
-  const std::size_t stride = std::max<std::size_t>(1, count / 2000);
-  std::vector<Vec3> sample;
-  std::vector<Vec3> approximate;
-  for (std::size_t i = 0; i < count; i += stride) {
-    sample.push_back(inputs.targets[i]);
-    approximate.push_back(velocities[i]);
-  }
-  std::vector<Vec3> exact(sample.size());
-  make_backend(BackendKind::cpu)
-      ->induced_velocities(sample, inputs.segments, VortexCoreModel::vatistas, exact);
-  double largest_error = 0.0;
-  double largest = 0.0;
-  double error_squares = 0.0;
-  double squares = 0.0;
-  for (std::size_t i = 0; i < sample.size(); ++i) {
-    const double e = norm(approximate[i] - exact[i]);
-    largest_error = std::max(largest_error, e);
-    largest = std::max(largest, norm(exact[i]));
-    error_squares += e * e;
-    squares += norm_squared(exact[i]);
-  }
-  state.counters["max_rel_error"] = largest_error / largest;
-  state.counters["rms_rel_error"] = std::sqrt(error_squares / squares);
-  state.counters["direct_per_target"] =
-      static_cast<double>(counts.direct_interactions) / static_cast<double>(count);
-  state.counters["cells_per_target"] =
-      static_cast<double>(counts.expansion_interactions) / static_cast<double>(count);
+  set_accuracy_counters(state, inputs, velocities, counts);
   state.SetLabel("theta " + std::to_string(options.opening_angle).substr(0, 3) + ", leaf " +
                  std::to_string(options.leaf_size) + ", order 2, " +
                  std::to_string(tree.cell_count()) + " cells");
@@ -199,3 +213,87 @@ BENCHMARK(tree_code)
     ->UseRealTime();
 
 }  // namespace
+
+#if defined(ROTORNOISE_HAVE_CUDA_BACKEND)
+// The same on the GPU: the cuda back-end's direct sum and the cuda tree code
+// (leaves of 32, order 2), each a whole Backend-style call (copies of the
+// inputs to the device and of the velocities back included, as the solver
+// calls them). Skipped without a GPU.
+bool skip_without_gpu(benchmark::State& state) {
+  if (const std::string reason = backend_unavailable_reason(BackendKind::cuda); !reason.empty()) {
+    state.SkipWithError(("no CUDA device: " + reason).c_str());
+    return true;
+  }
+  return false;
+}
+
+void cuda_direct_sum(benchmark::State& state) {
+  if (skip_without_gpu(state)) {
+    return;
+  }
+  const auto count = static_cast<std::size_t>(state.range(0));
+  const Inputs inputs = helical_wake(count);
+  const std::unique_ptr<Backend> backend = make_backend(BackendKind::cuda);
+  std::vector<Vec3> velocities(count);
+  for (auto _ : state) {
+    backend->induced_velocities(inputs.targets, inputs.segments, VortexCoreModel::vatistas,
+                                velocities);
+    benchmark::DoNotOptimize(velocities.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(backend->description());
+  set_rate_counter(state, count);
+}
+
+void cuda_tree_code(benchmark::State& state) {
+  if (skip_without_gpu(state)) {
+    return;
+  }
+  const auto count = static_cast<std::size_t>(state.range(0));
+  const TreeCodeOptions options{static_cast<double>(state.range(1)) / 10.0, 32, 2};
+  const Inputs inputs = helical_wake(count);
+  cuda::TreeBiotSavart tree(options);
+  std::vector<Vec3> velocities(count);
+  TreeCodeCounts counts;
+  for (auto _ : state) {
+    counts = tree.induced_velocities(inputs.targets, inputs.segments, VortexCoreModel::vatistas,
+                                     velocities);
+    benchmark::DoNotOptimize(velocities.data());
+    benchmark::ClobberMemory();
+  }
+  set_rate_counter(state, count);
+  set_accuracy_counters(state, inputs, velocities, counts);
+  state.SetLabel("cuda tree code, theta " + std::to_string(options.opening_angle).substr(0, 3) +
+                 ", leaf 32, order 2");
+}
+
+BENCHMARK(cuda_direct_sum)
+    ->Arg(1000)
+    ->Arg(3000)
+    ->Arg(10000)
+    ->Arg(30000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.3)
+    ->UseRealTime();
+BENCHMARK(cuda_direct_sum)
+    ->Arg(300000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+// Args: N, 10 theta.
+BENCHMARK(cuda_tree_code)
+    ->Args({1000, 5})
+    ->Args({3000, 5})
+    ->Args({10000, 5})
+    ->Args({30000, 5})
+    ->Args({100000, 5})
+    ->Args({300000, 5})
+    ->Args({1000000, 5})
+    ->Args({100000, 3})
+    ->Args({100000, 7})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.3)
+    ->UseRealTime();
+#endif

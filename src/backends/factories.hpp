@@ -4,6 +4,7 @@
 #include <string>
 
 #include "rotornoise/backends/backend.hpp"
+#include "rotornoise/backends/tree_biot_savart.hpp"
 
 namespace rotornoise::backends {
 
@@ -23,6 +24,11 @@ bool cuda_built_with_nccl();
 /// multi_gpu_backend.hpp's back-end on GPUs 0 .. gpus - 1 (checked by the
 /// caller); `host` as for make_cuda_backend.
 std::unique_ptr<Backend> make_cuda_multi_gpu_backend(int gpus, std::unique_ptr<Backend> host);
+/// tree_code_backend.hpp's back-end with the GPU tree code (cuda/tree_biot_savart.hpp)
+/// on the current device for sums of at least `min_segments` segments.
+std::unique_ptr<Backend> make_cuda_tree_code_backend(std::unique_ptr<Backend> direct,
+                                                     const TreeCodeOptions& options,
+                                                     std::size_t min_segments);
 #endif
 
 }  // namespace rotornoise::backends

@@ -262,7 +262,7 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
     if (case_definition.biot_savart.summation == backends::BiotSavartSummation::tree) {
       throw InputError({}, "--gpus",
                        "direct Biot-Savart sums ([solver] biot_savart = \"tree\" runs the large "
-                       "sums on the CPU threads, so the GPUs would stand idle)");
+                       "sums on one GPU's tree code, so the other GPUs would stand idle)");
     }
     if (const std::string reason = backends::multi_gpu_unavailable_reason(*options.gpus);
         !reason.empty()) {
@@ -515,7 +515,8 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
   json.set("run.biot_savart.summation", backends::to_string(definition.biot_savart.summation));
   if (definition.biot_savart.summation == backends::BiotSavartSummation::tree) {
     json.set("run.biot_savart.tree_opening_angle", definition.biot_savart.tree.opening_angle);
-    json.set("run.biot_savart.tree_min_segments", definition.biot_savart.min_segments);
+    json.set("run.biot_savart.tree_min_segments",
+             backends::tree_min_segments(definition.biot_savart, backend->kind()));
   }
   json.set("run.linear_solve.factorisations", solves.factorisations);
   json.set("run.linear_solve.refinement_iterations", solves.refinement_iterations);

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "backend/backend_tolerance.hpp"
+#include "backend/random_vortex_inputs.hpp"
+#include "backend/tree_code_test_inputs.hpp"
 #include "backends/cpu/segment_multipole.hpp"
 #include "backends/reference/backend.hpp"
 #include "rotornoise/core/constants.hpp"
@@ -23,24 +25,14 @@
 namespace rotornoise::backends {
 namespace {
 
-constexpr VortexCoreModel kCoreModels[] = {VortexCoreModel::vatistas, VortexCoreModel::rankine,
-                                           VortexCoreModel::lamb_oseen};
-/// Away from the origin, so that no formula relies on a centre at 0.
-constexpr Vec3 kOffset{120.0, -40.0, 15.0};
-
-Vec3 random_point(std::mt19937& rng) {
-  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
-  return kOffset + Vec3{coordinate(rng), coordinate(rng), coordinate(rng)};
-}
-
-Vec3 random_direction(std::mt19937& rng) {
-  std::normal_distribution<double> component;
-  Vec3 v{};
-  while (norm(v) < 1e-3) {
-    v = {component(rng), component(rng), component(rng)};
-  }
-  return normalized(v);
-}
+using consistency::kCoreModels;
+using consistency::kOffset;
+using consistency::random_direction;
+using consistency::random_point;
+using tree_test::awkward_targets;
+using tree_test::helical_sheet;
+using tree_test::relative_errors;
+using tree_test::RelativeErrors;
 
 /// A cloud in the cube kOffset +- 1: lengths 0.05 to 0.5, circulation -2 to 2,
 /// a quarter of the cores zero and the rest 0.02 to 0.1, with zero-length
@@ -64,69 +56,6 @@ std::vector<VortexSegment> random_segments(std::mt19937& rng, std::size_t count)
   return segments;
 }
 
-/// `random_count` random points, then for each of the first `awkward_count`
-/// segments: its endpoints, its midpoint (on the segment), a point a tenth
-/// of the core radius off its midpoint (inside the core) and one 1e-9 off.
-std::vector<Vec3> awkward_targets(std::mt19937& rng, std::span<const VortexSegment> segments,
-                                  std::size_t random_count, std::size_t awkward_count) {
-  std::vector<Vec3> targets;
-  for (std::size_t i = 0; i < random_count; ++i) {
-    targets.push_back(random_point(rng));
-  }
-  for (const VortexSegment& s : segments.first(std::min(awkward_count, segments.size()))) {
-    const Vec3 midpoint = (s.start + s.end) * 0.5;
-    const Vec3 across = normalized(cross(s.end - s.start + Vec3{1e-3, 0.0, 0.0}, Vec3{0, 0, 1}));
-    targets.push_back(s.start);
-    targets.push_back(s.end);
-    targets.push_back(midpoint);
-    targets.push_back(midpoint + across * (0.1 * s.core_radius));
-    targets.push_back(midpoint + across * 1e-9);
-  }
-  return targets;
-}
-
-/// A wake-like sheet: the edges of a ring lattice on a contracting helix
-/// (2 blades, `rows` rows of 10 degrees, `stations` spanwise nodes), each edge
-/// with its net circulation, as aero/lattice_segments.hpp reduces a wake.
-/// Closed loops: a cell's total vorticity nearly cancels, so the first moment
-/// carries its far field.
-std::vector<VortexSegment> helical_sheet(int rows, int stations) {
-  std::vector<VortexSegment> segments;
-  const double step = degrees_to_radians(10.0);
-  const auto node = [&](int blade, int row, int station) {
-    const double age = row * step;
-    const double span = 0.2 + 0.8 * station / (stations - 1.0);
-    const double radius = span * (0.78 + 0.22 * std::exp(-age / pi));
-    const double azimuth = pi * blade - age;
-    return kOffset + Vec3{radius * std::cos(azimuth), radius * std::sin(azimuth), -0.03 * age};
-  };
-  const auto ring = [&](int row, int station) {
-    // Blade-like loading with a slow unsteadiness, zero at the root and tip.
-    const double span = 0.2 + 0.8 * (station + 0.5) / (stations - 1.0);
-    return span * span * std::sqrt(std::max(0.0, 1.0 - span * span)) * (1.0 + 0.2 * std::sin(row));
-  };
-  for (int blade = 0; blade < 2; ++blade) {
-    for (int row = 0; row <= rows; ++row) {
-      const double core = 0.01 + 0.002 * row;
-      for (int station = 0; station < stations; ++station) {
-        const double inboard = station > 0 && row < rows ? ring(row, station - 1) : 0.0;
-        const double outboard = station < stations - 1 && row < rows ? ring(row, station) : 0.0;
-        if (row < rows) {
-          segments.push_back(
-              {node(blade, row, station), node(blade, row + 1, station), outboard - inboard, core});
-        }
-        if (station < stations - 1) {
-          const double before = row > 0 ? ring(row - 1, station) : 0.0;
-          const double after = row < rows ? ring(row, station) : 0.0;
-          segments.push_back(
-              {node(blade, row, station + 1), node(blade, row, station), after - before, core});
-        }
-      }
-    }
-  }
-  return segments;
-}
-
 std::vector<Vec3> direct_sum(std::span<const Vec3> targets, std::span<const VortexSegment> segments,
                              VortexCoreModel core) {
   std::vector<Vec3> velocities(targets.size());
@@ -144,26 +73,6 @@ std::vector<Vec3> tree_sum(std::span<const Vec3> targets, std::span<const Vortex
     *counts = c;
   }
   return velocities;
-}
-
-struct RelativeErrors {
-  double max = 0.0;  ///< max_i |u_i - v_i| / max_i |v_i|
-  double rms = 0.0;  ///< sqrt(sum |u_i - v_i|^2 / sum |v_i|^2)
-};
-
-RelativeErrors relative_errors(std::span<const Vec3> actual, std::span<const Vec3> expected) {
-  double largest_error = 0.0;
-  double largest = 0.0;
-  double error_squares = 0.0;
-  double squares = 0.0;
-  for (std::size_t i = 0; i < actual.size(); ++i) {
-    const double e = norm(actual[i] - expected[i]);
-    largest_error = std::max(largest_error, e);
-    largest = std::max(largest, norm(expected[i]));
-    error_squares += e * e;
-    squares += norm_squared(expected[i]);
-  }
-  return {largest_error / largest, std::sqrt(error_squares / squares)};
 }
 
 TEST(TreeBiotSavart, OpeningAngleZeroIsTheDirectSum) {

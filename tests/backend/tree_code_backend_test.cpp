@@ -106,6 +106,18 @@ TEST(TreeCodeBackend, InfluenceMatricesAreTheWrappedBackEndsBitForBit) {
   EXPECT_EQ(mine, direct);
 }
 
+TEST(TreeCodeBackend, CrossoverIsTheBackEndsUnlessGiven) {
+  // The measured crossovers of tree_code_backend.hpp, per back-end.
+  BiotSavartSettings settings;
+  settings.summation = BiotSavartSummation::tree;
+  EXPECT_EQ(tree_min_segments(settings, BackendKind::cpu), 300U);
+  EXPECT_EQ(tree_min_segments(settings, BackendKind::reference), 300U);
+  EXPECT_GT(tree_min_segments(settings, BackendKind::cuda), 300U);
+  settings.min_segments = 7;
+  EXPECT_EQ(tree_min_segments(settings, BackendKind::cuda), 7U);
+  EXPECT_EQ(tree_min_segments(settings, BackendKind::cpu), 7U);
+}
+
 TEST(TreeCodeBackend, RefusesAnOpeningAngleOfOne) {
   BiotSavartSettings settings = tree_settings(300);
   settings.tree.opening_angle = 1.0;

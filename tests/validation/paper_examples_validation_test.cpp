@@ -141,7 +141,8 @@ INSTANTIATE_TEST_SUITE_P(
                       PaperCase{"mr-optimised-approach.toml", "-10.7", "20.0", 18},
                       PaperCase{"mr-certification-approach.toml", "0.0", "20.0", 18},
                       // the tail rotor's 40 deg: 8 deg of the main rotor
-                      PaperCase{"mr-tr-descent.toml", "-10.7", "40.0", 45}),
+                      PaperCase{"mr-tr-descent.toml", "-10.7", "40.0", 45},
+                      PaperCase{"mr-tr-certification-approach.toml", "0.0", "40.0", 45}),
     [](const ::testing::TestParamInfo<PaperCase>& parameter) {
       std::string name = fs::path(parameter.param.file).stem().string();
       for (char& c : name) {
