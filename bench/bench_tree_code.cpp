@@ -139,10 +139,12 @@ void set_accuracy_counters(benchmark::State& state, const Inputs& inputs,
       static_cast<double>(counts.expansion_interactions) / static_cast<double>(count);
 }
 
-void direct_sum(benchmark::State& state) {
+/// One back-end's direct sum of the N x N problem, every call a whole
+/// Backend::induced_velocities (for cuda: copies to the device and back included).
+void time_direct_sum(benchmark::State& state, BackendKind kind) {
   const auto count = static_cast<std::size_t>(state.range(0));
   const Inputs inputs = helical_wake(count);
-  const std::unique_ptr<Backend> backend = make_backend(BackendKind::cpu);
+  const std::unique_ptr<Backend> backend = make_backend(kind);
   std::vector<Vec3> velocities(count);
   for (auto _ : state) {
     backend->induced_velocities(inputs.targets, inputs.segments, VortexCoreModel::vatistas,
@@ -153,6 +155,8 @@ void direct_sum(benchmark::State& state) {
   state.SetLabel(backend->description());
   set_rate_counter(state, count);
 }
+
+void direct_sum(benchmark::State& state) { time_direct_sum(state, BackendKind::cpu); }
 
 void tree_code(benchmark::State& state) {
   const auto count = static_cast<std::size_t>(state.range(0));
@@ -228,21 +232,9 @@ bool skip_without_gpu(benchmark::State& state) {
 }
 
 void cuda_direct_sum(benchmark::State& state) {
-  if (skip_without_gpu(state)) {
-    return;
+  if (!skip_without_gpu(state)) {
+    time_direct_sum(state, BackendKind::cuda);
   }
-  const auto count = static_cast<std::size_t>(state.range(0));
-  const Inputs inputs = helical_wake(count);
-  const std::unique_ptr<Backend> backend = make_backend(BackendKind::cuda);
-  std::vector<Vec3> velocities(count);
-  for (auto _ : state) {
-    backend->induced_velocities(inputs.targets, inputs.segments, VortexCoreModel::vatistas,
-                                velocities);
-    benchmark::DoNotOptimize(velocities.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetLabel(backend->description());
-  set_rate_counter(state, count);
 }
 
 void cuda_tree_code(benchmark::State& state) {

@@ -31,37 +31,10 @@ using consistency::random_direction;
 using consistency::random_point;
 using tree_test::awkward_targets;
 using tree_test::helical_sheet;
+using tree_test::random_segments;
+using tree_test::reference_sum;
 using tree_test::relative_errors;
 using tree_test::RelativeErrors;
-
-/// A cloud in the cube kOffset +- 1: lengths 0.05 to 0.5, circulation -2 to 2,
-/// a quarter of the cores zero and the rest 0.02 to 0.1, with zero-length
-/// (j % 11 == 5) and zero-circulation (j % 13 == 7) segments among them.
-std::vector<VortexSegment> random_segments(std::mt19937& rng, std::size_t count) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<VortexSegment> segments(count);
-  for (std::size_t j = 0; j < count; ++j) {
-    VortexSegment& s = segments[j];
-    s.start = random_point(rng);
-    s.end = s.start + random_direction(rng) * (0.05 + 0.45 * unit(rng));
-    s.circulation = -2.0 + 4.0 * unit(rng);
-    s.core_radius = unit(rng) < 0.25 ? 0.0 : 0.02 + 0.08 * unit(rng);
-    if (j % 11 == 5) {
-      s.end = s.start;
-    }
-    if (j % 13 == 7) {
-      s.circulation = 0.0;
-    }
-  }
-  return segments;
-}
-
-std::vector<Vec3> direct_sum(std::span<const Vec3> targets, std::span<const VortexSegment> segments,
-                             VortexCoreModel core) {
-  std::vector<Vec3> velocities(targets.size());
-  make_backend(BackendKind::reference)->induced_velocities(targets, segments, core, velocities);
-  return velocities;
-}
 
 std::vector<Vec3> tree_sum(std::span<const Vec3> targets, std::span<const VortexSegment> segments,
                            VortexCoreModel core, const TreeCodeOptions& options,
@@ -93,7 +66,7 @@ TEST(TreeBiotSavart, OpeningAngleZeroIsTheDirectSum) {
         TreeCodeCounts counts;
         const std::vector<Vec3> actual =
             tree_sum(targets, segments, core, {0.0, leaf_size, 2}, &counts);
-        const std::vector<Vec3> expected = direct_sum(targets, segments, core);
+        const std::vector<Vec3> expected = reference_sum(targets, segments, core);
         EXPECT_EQ(counts.expansion_interactions, 0U);
         // Every segment that induces anything, once per target.
         const auto kept = static_cast<std::size_t>(std::count_if(
@@ -116,65 +89,25 @@ TEST(TreeBiotSavart, OpeningAngleZeroIsTheDirectSum) {
   }
 }
 
-// Error bounds for theta > 0 (expansion order 2). A priori, the expansion of
-// one cell seen under the ratio rho / |x - c| <= theta errs by about
-// theta^3 / (1 - theta) of that cell's velocity (the tail of the Taylor series
-// in |delta| / |R|): 0.04, 0.25 and 1.1 for theta = 0.3, 0.5, 0.7. The measured
-// errors of the whole sum are 20 to 300 times lower, since most of the velocity
-// comes from the near field, which is summed exactly, and the errors of many
-// cells add with random signs. The bounds are twice the worst value measured
-// over the three core models (printed as "[ measured ]"; the sums do not
-// depend on the thread count), so they catch a regression of one order: the
-// first-order expansion already errs 5 to 6 times more at theta = 0.3.
-struct ErrorBound {
-  double theta;
-  double max;
-  double rms;
-};
-
+/// tree_test::expect_errors_below for the cpu tree code (leaf size 16, order 2).
 void expect_errors_below(const std::vector<VortexSegment>& segments,
-                         const std::vector<Vec3>& targets, std::span<const ErrorBound> bounds,
-                         const std::string& name) {
-  for (VortexCoreModel core : kCoreModels) {
-    const std::vector<Vec3> expected = direct_sum(targets, segments, core);
-    for (const ErrorBound& bound : bounds) {
-      SCOPED_TRACE(name + ", theta " + std::to_string(bound.theta) + ", core " +
-                   std::string(to_string(core)));
-      TreeCodeCounts counts;
-      const std::vector<Vec3> actual =
-          tree_sum(targets, segments, core, {bound.theta, 16, 2}, &counts);
-      const RelativeErrors errors = relative_errors(actual, expected);
-      std::cout << "[ measured ] " << name << ", " << to_string(core) << ", theta " << bound.theta
-                << ": max " << errors.max << ", rms " << errors.rms << ", direct/target "
-                << static_cast<double>(counts.direct_interactions) /
-                       static_cast<double>(targets.size())
-                << ", cells/target "
-                << static_cast<double>(counts.expansion_interactions) /
-                       static_cast<double>(targets.size())
-                << '\n';
-      EXPECT_LT(errors.max, bound.max);
-      EXPECT_LT(errors.rms, bound.rms);
-      EXPECT_GT(counts.expansion_interactions, 0U);
-    }
-  }
+                         const std::vector<Vec3>& targets,
+                         std::span<const tree_test::ErrorBound> bounds, const std::string& name) {
+  tree_test::expect_errors_below(
+      segments, targets, bounds, name,
+      [&](VortexCoreModel core, double theta, TreeCodeCounts& counts) {
+        return tree_sum(targets, segments, core, {theta, 16, 2}, &counts);
+      });
 }
 
 TEST(TreeBiotSavart, RelativeErrorIsBoundedOnARandomCloud) {
-  // Measured (max, rms): theta 0.3: 5.5e-5, 1.8e-4; 0.5: 6.6e-4, 1.9e-3;
-  // 0.7: 2.96e-3, 8.4e-3 (the largest |u| is at targets inside cores, so the
-  // max-norm ratio is the smaller one here).
-  constexpr ErrorBound kBounds[] = {{0.3, 1.2e-4, 4e-4}, {0.5, 1.5e-3, 4e-3}, {0.7, 6e-3, 1.7e-2}};
   std::mt19937 rng(7);
   const std::vector<VortexSegment> segments = random_segments(rng, 5000);
   const std::vector<Vec3> targets = awkward_targets(rng, segments, 2000, 20);
-  expect_errors_below(segments, targets, kBounds, "random cloud");
+  expect_errors_below(segments, targets, tree_test::kRandomCloudBounds, "random cloud");
 }
 
 TEST(TreeBiotSavart, RelativeErrorIsBoundedOnAHelicalSheet) {
-  // Measured (max, rms): theta 0.3: 6.7e-4, 3.9e-4; 0.5: 5.1e-3, 2.7e-3;
-  // 0.7: 1.26e-2, 1.0e-2. Larger than in the cloud: the loops' vorticity
-  // cancels, so the velocity is smaller against the cells' moments.
-  constexpr ErrorBound kBounds[] = {{0.3, 1.5e-3, 8e-4}, {0.5, 1.1e-2, 6e-3}, {0.7, 2.6e-2, 2e-2}};
   const std::vector<VortexSegment> segments = helical_sheet(72, 18);
   std::mt19937 rng(8);
   std::vector<Vec3> targets;
@@ -183,7 +116,7 @@ TEST(TreeBiotSavart, RelativeErrorIsBoundedOnAHelicalSheet) {
   }
   std::cout << "[ measured ] helical sheet: " << segments.size() << " segments, " << targets.size()
             << " targets\n";
-  expect_errors_below(segments, targets, kBounds, "helical sheet");
+  expect_errors_below(segments, targets, tree_test::kHelicalSheetBounds, "helical sheet");
 }
 
 TEST(TreeBiotSavart, ErrorFallsWithTheOpeningAngle) {
@@ -197,7 +130,7 @@ TEST(TreeBiotSavart, ErrorFallsWithTheOpeningAngle) {
   const std::vector<VortexSegment> segments = random_segments(rng, 5000);
   const std::vector<Vec3> targets = awkward_targets(rng, segments, 1000, 0);
   const VortexCoreModel core = VortexCoreModel::vatistas;
-  const std::vector<Vec3> expected = direct_sum(targets, segments, core);
+  const std::vector<Vec3> expected = reference_sum(targets, segments, core);
   constexpr double kThetas[] = {0.8, 0.6, 0.4, 0.3, 0.2};
   for (int order = 0; order <= 2; ++order) {
     std::vector<double> rms;
@@ -301,7 +234,7 @@ TEST(TreeBiotSavart, CellExpansionConvergesAtItsOrderInTheFarField) {
         for (const Vec3& e : directions) {
           targets.push_back(c + e * distance);
         }
-        const std::vector<Vec3> exact = direct_sum(targets, segments, core);
+        const std::vector<Vec3> exact = reference_sum(targets, segments, core);
         std::vector<Vec3> approximate;
         for (const Vec3& t : targets) {
           approximate.push_back(expansion.velocity(t, order));
@@ -326,7 +259,7 @@ TEST(TreeBiotSavart, CoincidentSegmentsBeyondTheLeafSize) {
   segments.insert(segments.end(), 100, copy);
   const std::vector<Vec3> targets = awkward_targets(rng, segments, 200, 0);
   for (VortexCoreModel core : kCoreModels) {
-    const std::vector<Vec3> expected = direct_sum(targets, segments, core);
+    const std::vector<Vec3> expected = reference_sum(targets, segments, core);
     EXPECT_LT(relative_errors(tree_sum(targets, segments, core, {0.0, 4, 2}), expected).max, 1e-12);
     EXPECT_LT(relative_errors(tree_sum(targets, segments, core, {0.5, 4, 2}), expected).max, 1e-2);
   }

@@ -31,9 +31,10 @@ namespace {
 
 using consistency::kCoreModels;
 using consistency::kCudaTolerance;
-using consistency::random_segments;
 using tree_test::awkward_targets;
 using tree_test::helical_sheet;
+using tree_test::random_segments;
+using tree_test::reference_sum;
 using tree_test::relative_errors;
 using tree_test::RelativeErrors;
 
@@ -47,13 +48,6 @@ class CudaTreeCode : public ::testing::Test {
     }
   }
 };
-
-std::vector<Vec3> reference_sum(std::span<const Vec3> targets,
-                                std::span<const VortexSegment> segments, VortexCoreModel core) {
-  std::vector<Vec3> velocities(targets.size());
-  make_backend(BackendKind::reference)->induced_velocities(targets, segments, core, velocities);
-  return velocities;
-}
 
 /// The cuda tree code's velocities (NaN first: every entry must be written).
 std::vector<Vec3> cuda_tree_sum(cuda::TreeBiotSavart& tree, std::span<const Vec3> targets,
@@ -115,65 +109,47 @@ TEST_F(CudaTreeCode, OpeningAngleZeroIsTheDirectSumInFloat) {
   }
 }
 
-// Bounds for theta > 0: those of the cpu tree code's tests on the same inputs
-// (tests/backend/tree_biot_savart_test.cpp, twice the worst measured there).
-// The cuda test accepts a cell only where the cpu's per-target test would
-// for every target of the warp's group, so the truncation error per cell is
-// bounded alike; its cells (32-segment leaves, ranges of the Morton order)
-// differ from the cpu's octree, so the sums' errors differ, and the measured
-// values are printed as "[ measured ]". Float adds some 1e-6 relative.
-struct ErrorBound {
-  double theta;
-  double max;
-  double rms;
-};
-
+// Bounds for theta > 0: the cpu tree code's, on the same inputs
+// (tree_code_test_inputs.hpp). The cuda walk accepts a cell only where the
+// cpu's per-target test would for every target of the warp's group, so the
+// truncation error per cell is bounded alike; its cells (32-segment leaves,
+// ranges of the Morton order) differ from the cpu's octree, so the sums'
+// errors differ, and both are printed ("[ measured ]"; the cpu tree code's
+// under "cpu tree"). Float adds some 1e-6 relative.
 void expect_errors_below(const std::vector<VortexSegment>& segments,
-                         const std::vector<Vec3>& targets, std::span<const ErrorBound> bounds,
-                         const std::string& name) {
+                         const std::vector<Vec3>& targets,
+                         std::span<const tree_test::ErrorBound> bounds, const std::string& name) {
+  tree_test::expect_errors_below(segments, targets, bounds, name + ", cuda tree",
+                                 [&](VortexCoreModel core, double theta, TreeCodeCounts& counts) {
+                                   cuda::TreeBiotSavart tree({theta, 16, 2});
+                                   return cuda_tree_sum(tree, targets, segments, core, &counts);
+                                 });
   for (VortexCoreModel core : kCoreModels) {
     const std::vector<Vec3> expected = reference_sum(targets, segments, core);
-    for (const ErrorBound& bound : bounds) {
-      SCOPED_TRACE(name + ", theta " + std::to_string(bound.theta) + ", core " +
-                   std::string(to_string(core)));
-      cuda::TreeBiotSavart tree({bound.theta, 16, 2});
-      TreeCodeCounts counts;
-      const RelativeErrors errors =
-          relative_errors(cuda_tree_sum(tree, targets, segments, core, &counts), expected);
+    for (const tree_test::ErrorBound& bound : bounds) {
       std::vector<Vec3> cpu(targets.size());
       tree_induced_velocities(targets, segments, core, cpu, {bound.theta, 16, 2});
-      const RelativeErrors cpu_errors = relative_errors(cpu, expected);
-      const auto per_target = [&](std::size_t work) {
-        return static_cast<double>(work) / static_cast<double>(targets.size());
-      };
-      std::cout << "[ measured ] " << name << ", " << to_string(core) << ", theta " << bound.theta
-                << ": cuda max " << errors.max << ", rms " << errors.rms << " (cpu tree "
-                << cpu_errors.max << ", " << cpu_errors.rms << "), direct/target "
-                << per_target(counts.direct_interactions) << ", cells/target "
-                << per_target(counts.expansion_interactions) << '\n';
-      EXPECT_LT(errors.max, bound.max);
-      EXPECT_LT(errors.rms, bound.rms);
-      EXPECT_GT(counts.expansion_interactions, 0U);
+      const RelativeErrors errors = relative_errors(cpu, expected);
+      std::cout << "[ measured ] " << name << ", cpu tree, " << to_string(core) << ", theta "
+                << bound.theta << ": max " << errors.max << ", rms " << errors.rms << '\n';
     }
   }
 }
 
 TEST_F(CudaTreeCode, RelativeErrorIsBoundedOnARandomCloud) {
-  constexpr ErrorBound kBounds[] = {{0.3, 1.2e-4, 4e-4}, {0.5, 1.5e-3, 4e-3}, {0.7, 6e-3, 1.7e-2}};
   std::mt19937 rng(7);
   const std::vector<VortexSegment> segments = random_segments(rng, 5000);
   const std::vector<Vec3> targets = awkward_targets(rng, segments, 2000, 20);
-  expect_errors_below(segments, targets, kBounds, "random cloud");
+  expect_errors_below(segments, targets, tree_test::kRandomCloudBounds, "random cloud");
 }
 
 TEST_F(CudaTreeCode, RelativeErrorIsBoundedOnAHelicalSheet) {
-  constexpr ErrorBound kBounds[] = {{0.3, 1.5e-3, 8e-4}, {0.5, 1.1e-2, 6e-3}, {0.7, 2.6e-2, 2e-2}};
   const std::vector<VortexSegment> segments = helical_sheet(72, 18);
   std::vector<Vec3> targets;
   for (std::size_t j = 0; j < segments.size(); j += 2) {
     targets.push_back(segments[j].start);  // the wake nodes, as the solver's targets
   }
-  expect_errors_below(segments, targets, kBounds, "helical sheet");
+  expect_errors_below(segments, targets, tree_test::kHelicalSheetBounds, "helical sheet");
 }
 
 TEST_F(CudaTreeCode, AwkwardTargetCountsAndRepeatedCallsOfChangingSize) {
@@ -197,8 +173,9 @@ TEST_F(CudaTreeCode, AwkwardTargetCountsAndRepeatedCallsOfChangingSize) {
         cuda_tree_sum(tree, targets, segments, VortexCoreModel::vatistas);
     const RelativeErrors errors =
         relative_errors(first, reference_sum(targets, segments, VortexCoreModel::vatistas));
-    EXPECT_LT(errors.max, 1.5e-3);
-    EXPECT_LT(errors.rms, 4e-3);
+    // The random cloud's theta = 0.5 bound (tree_code_test_inputs.hpp).
+    EXPECT_LT(errors.max, tree_test::kRandomCloudBounds[1].max);
+    EXPECT_LT(errors.rms, tree_test::kRandomCloudBounds[1].rms);
     EXPECT_TRUE(cuda_tree_sum(tree, targets, segments, VortexCoreModel::vatistas) == first);
   }
 }

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "../morton_key.hpp"
 #include "backend.hpp"
 #include "point_octree.hpp"
 #include "segment_multipole.hpp"
@@ -42,29 +43,6 @@ struct TreeCell {
   double acceptance_distance_squared = 0.0;
   SegmentMultipole expansion;
 };
-
-/// 21 bits per axis interleaved: the Morton (Z-order) key of p in the cube
-/// (centre, half_side); points outside are clamped onto it.
-std::uint64_t morton_key(const Vec3& p, const Vec3& centre, double half_side) {
-  constexpr double kCells = 2097152.0;  // 2^21
-  const double scale = half_side > 0.0 ? kCells / (2.0 * half_side) : 0.0;
-  const auto quantise = [&](double value, double middle) {
-    const double q = std::clamp((value - middle) * scale + 0.5 * kCells, 0.0, kCells - 1.0);
-    return static_cast<std::uint64_t>(q);
-  };
-  const auto spread = [](std::uint64_t v) {
-    // Insert two zero bits between the 21 bits of v.
-    v &= 0x1fffffULL;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-  };
-  return spread(quantise(p.x, centre.x)) | spread(quantise(p.y, centre.y)) << 1 |
-         spread(quantise(p.z, centre.z)) << 2;
-}
 
 }  // namespace
 
@@ -214,7 +192,8 @@ void TreeBiotSavart::Impl::evaluate(std::span<const Vec3> targets, std::span<Vec
   // Morton order of the targets: consecutive iterations open the same cells.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> order(targets.size());
   for (std::size_t i = 0; i < targets.size(); ++i) {
-    order[i] = {morton_key(targets[i], box_centre, box_half_side), static_cast<std::uint32_t>(i)};
+    const Vec3 p = targets[i] - box_centre;
+    order[i] = {morton_key(p.x, p.y, p.z, box_half_side), static_cast<std::uint32_t>(i)};
   }
   std::sort(order.begin(), order.end());
   std::size_t direct = 0;

@@ -45,6 +45,7 @@
 #include "../factories.hpp"
 #include "../forwarding_backend.hpp"
 #include "../induced_velocity_arguments.hpp"
+#include "../morton_key.hpp"
 #include "backend.hpp"
 #include "segment_interaction.hpp"
 #include "tree_biot_savart.hpp"
@@ -113,26 +114,6 @@ __device__ __forceinline__ void include_point(double3& low, double3& high, doubl
                                               double z) {
   low = make_double3(fmin(low.x, x), fmin(low.y, y), fmin(low.z, z));
   high = make_double3(fmax(high.x, x), fmax(high.y, y), fmax(high.z, z));
-}
-
-/// 21 bits per axis interleaved: the Morton key of p (local frame) in the
-/// cube of half side `half_side` about the origin, clamped onto it.
-__device__ __forceinline__ unsigned long long morton_key(double x, double y, double z,
-                                                         double half_side) {
-  constexpr double kCells = 2097152.0;  // 2^21
-  const double scale = half_side > 0.0 ? kCells / (2.0 * half_side) : 0.0;
-  const auto spread = [&](double value) {
-    unsigned long long v = static_cast<unsigned long long>(
-        fmin(fmax(value * scale + 0.5 * kCells, 0.0), kCells - 1.0));
-    v &= 0x1fffffULL;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-  };
-  return spread(x) | spread(y) << 1 | spread(z) << 2;
 }
 
 __global__ void segment_keys_kernel(const VortexSegment* __restrict__ segments, int count,
