@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <iostream>
@@ -18,8 +19,8 @@
 #include "backend/backend_tolerance.hpp"
 #include "backend/random_vortex_inputs.hpp"
 #include "backend/tree_code_test_inputs.hpp"
-#include "backends/cpu/segment_multipole.hpp"
 #include "backends/reference/backend.hpp"
+#include "backends/segment_multipole.hpp"
 #include "rotornoise/core/constants.hpp"
 
 namespace rotornoise::backends {
@@ -200,6 +201,50 @@ TEST(TreeBiotSavart, SquareRingExpandsToTheDipoleField) {
     EXPECT_LT(norm(expansion.velocity<0>(c + e * r)), 1e-15 * norm(dipole));
     EXPECT_LT(norm(expansion.velocity<1>(c + e * r) - dipole), 1e-13 * norm(dipole));
     EXPECT_LT(norm(expansion.velocity<2>(c + e * r) - dipole), 1e-13 * norm(dipole));
+  }
+}
+
+TEST(TreeBiotSavart, ExpansionInFloatIsTheDoubleOneToFloatRoundOff) {
+  // The cuda tree code evaluates the same expansion_velocity in float, from
+  // moments rounded to float, with R = x - c in float. Each of its some 60
+  // operations rounds by 2^-24 = 6e-8 relative to the terms it combines, so
+  // the difference is a few 1e-7 of the sum of the terms' sizes (measured: at
+  // most 3.2e-7 over these 50 points, rounding of R and the moments included);
+  // 2e-6 leaves a factor of 6.
+  std::mt19937 rng(6);
+  const Vec3 c{1.5, -0.7, 0.4};  // a local-frame centre, as on the GPU
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  cpu::SegmentMultipole expansion(c);
+  for (int j = 0; j < 40; ++j) {
+    const Vec3 start = c + random_direction(rng) * (0.3 * unit(rng));
+    expansion.add({start, start + random_direction(rng) * 0.2, unit(rng) - 0.5, 0.02});
+  }
+  expansion.make_second_moment_traceless();
+  std::array<float, kMultipoleMoments> rounded{};
+  for (int k = 0; k < kMultipoleMoments; ++k) {
+    rounded[k] = static_cast<float>(expansion.moments[k]);
+  }
+  for (int k = 0; k < 50; ++k) {
+    const Vec3 r = random_direction(rng) * (2.0 + 10.0 * unit(rng));
+    const Vec3 exact = expansion.velocity<2>(c + r);
+    float u[3];
+    expansion_velocity<2>(rounded.data(), static_cast<float>(r.x), static_cast<float>(r.y),
+                          static_cast<float>(r.z), u);
+    const Vec3 in_float{u[0], u[1], u[2]};
+    // The size of the terms: |A| / r^2, 3 |M| / r^3 and 7.5 |Q| / r^4 (the
+    // largest moment of each order; a random cell's A does not vanish).
+    const auto largest = [&](int from, int to) {
+      double value = 0.0;
+      for (int m = from; m < to; ++m) {
+        value = std::max(value, std::abs(expansion.moments[m]));
+      }
+      return value;
+    };
+    const double distance = norm(r);
+    const double scale = largest(0, 3) / std::pow(distance, 2) +
+                         3.0 * largest(3, 12) / std::pow(distance, 3) +
+                         7.5 * largest(12, 30) / std::pow(distance, 4);
+    EXPECT_LT(norm(in_float - exact), 2e-6 * scale) << "at |R| = " << norm(r);
   }
 }
 

@@ -174,12 +174,12 @@ using TreeSum =
     std::function<std::vector<Vec3>(VortexCoreModel core, double theta, TreeCodeCounts& counts)>;
 
 /// For every core model and bound: `tree_sum`'s errors against the reference
-/// below the bound, and some cells expanded. Prints the measured errors and
-/// work ("[ measured ]").
+/// below the bound, and some cells expanded from opening angle
+/// `expansions_from` on. Prints the measured errors and work ("[ measured ]").
 inline void expect_errors_below(const std::vector<VortexSegment>& segments,
                                 const std::vector<Vec3>& targets,
                                 std::span<const ErrorBound> bounds, const std::string& name,
-                                const TreeSum& tree_sum) {
+                                const TreeSum& tree_sum, double expansions_from = 0.0) {
   const auto per_target = [&](std::size_t work) {
     return static_cast<double>(work) / static_cast<double>(targets.size());
   };
@@ -196,7 +196,9 @@ inline void expect_errors_below(const std::vector<VortexSegment>& segments,
                 << per_target(counts.expansion_interactions) << '\n';
       EXPECT_LT(errors.max, bound.max);
       EXPECT_LT(errors.rms, bound.rms);
-      EXPECT_GT(counts.expansion_interactions, 0U);
+      if (bound.theta >= expansions_from) {
+        EXPECT_GT(counts.expansion_interactions, 0U);
+      }
     }
   }
 }

@@ -84,7 +84,8 @@ TEST_F(CudaTreeCode, OpeningAngleZeroIsTheDirectSumInFloat) {
   // sum's tolerance (gpu/cuda_tolerance.hpp), targets on segments, at their
   // ends and inside cores included. Sizes: one segment (a tree of one leaf),
   // 31 and 33 (a leaf partly filled, two leaves), 1000 and 5000 (three and
-  // four levels); 157 targets fill four warps and leave one partly filled.
+  // four levels); 97 random targets and 5 awkward ones per segment (up to 12
+  // segments): 102 or 157, so the last warp is partly filled.
   constexpr std::size_t kSizes[] = {1, 31, 33, 1000, 5000};
   std::mt19937 rng(20261213);
   cuda::TreeBiotSavart tree({0.0, 16, 2});
@@ -115,15 +116,20 @@ TEST_F(CudaTreeCode, OpeningAngleZeroIsTheDirectSumInFloat) {
 // truncation error per cell is bounded alike; its cells (32-segment leaves,
 // ranges of the Morton order) differ from the cpu's octree, so the sums'
 // errors differ, and both are printed ("[ measured ]"; the cpu tree code's
-// under "cpu tree"). Float adds some 1e-6 relative.
+// under "cpu tree"). Float adds some 1e-6 relative. At theta = 0.3 the
+// group's box may leave no cell of the 2 m cloud far enough (32-segment
+// cells some 0.7 m in radius need 2.3 m), so expansions are required from
+// theta = 0.5 on.
 void expect_errors_below(const std::vector<VortexSegment>& segments,
                          const std::vector<Vec3>& targets,
                          std::span<const tree_test::ErrorBound> bounds, const std::string& name) {
-  tree_test::expect_errors_below(segments, targets, bounds, name + ", cuda tree",
-                                 [&](VortexCoreModel core, double theta, TreeCodeCounts& counts) {
-                                   cuda::TreeBiotSavart tree({theta, 16, 2});
-                                   return cuda_tree_sum(tree, targets, segments, core, &counts);
-                                 });
+  tree_test::expect_errors_below(
+      segments, targets, bounds, name + ", cuda tree",
+      [&](VortexCoreModel core, double theta, TreeCodeCounts& counts) {
+        cuda::TreeBiotSavart tree({theta, 16, 2});
+        return cuda_tree_sum(tree, targets, segments, core, &counts);
+      },
+      0.5);
   for (VortexCoreModel core : kCoreModels) {
     const std::vector<Vec3> expected = reference_sum(targets, segments, core);
     for (const tree_test::ErrorBound& bound : bounds) {
@@ -154,10 +160,13 @@ TEST_F(CudaTreeCode, RelativeErrorIsBoundedOnAHelicalSheet) {
 
 TEST_F(CudaTreeCode, AwkwardTargetCountsAndRepeatedCallsOfChangingSize) {
   // Target counts that fill no warp, one, or leave the last partly filled,
-  // and segment counts that grow and shrink between calls of one object
-  // (its device buffers are reused): theta = 0.5 against the reference with
-  // the random cloud's bound; the same call twice gives the same bits.
+  // and segment counts that grow and shrink between calls of one object (its
+  // device buffers are reused). At theta = 0 every call is held to the cuda
+  // direct sum's tolerance (a relative bound of a theta > 0 tree code means
+  // little for a single target); at theta = 0.5 the same call twice gives
+  // the same bits and every value is finite.
   std::mt19937 rng(99);
+  cuda::TreeBiotSavart exact({0.0, 16, 2});
   cuda::TreeBiotSavart tree({0.5, 16, 2});
   for (const auto& [target_count, segment_count] : {std::pair<std::size_t, std::size_t>{1, 4000},
                                                     {31, 33},
@@ -169,14 +178,15 @@ TEST_F(CudaTreeCode, AwkwardTargetCountsAndRepeatedCallsOfChangingSize) {
                  " segments");
     const std::vector<VortexSegment> segments = random_segments(rng, segment_count);
     const std::vector<Vec3> targets = awkward_targets(rng, segments, target_count, 0);
-    const std::vector<Vec3> first =
-        cuda_tree_sum(tree, targets, segments, VortexCoreModel::vatistas);
-    const RelativeErrors errors =
-        relative_errors(first, reference_sum(targets, segments, VortexCoreModel::vatistas));
-    // The random cloud's theta = 0.5 bound (tree_code_test_inputs.hpp).
-    EXPECT_LT(errors.max, tree_test::kRandomCloudBounds[1].max);
-    EXPECT_LT(errors.rms, tree_test::kRandomCloudBounds[1].rms);
-    EXPECT_TRUE(cuda_tree_sum(tree, targets, segments, VortexCoreModel::vatistas) == first);
+    const VortexCoreModel core = VortexCoreModel::vatistas;
+    expect_within_cuda_tolerance(targets, segments, core,
+                                 cuda_tree_sum(exact, targets, segments, core),
+                                 reference_sum(targets, segments, core));
+    const std::vector<Vec3> first = cuda_tree_sum(tree, targets, segments, core);
+    EXPECT_TRUE(std::all_of(first.begin(), first.end(), [](const Vec3& v) {
+      return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    }));
+    EXPECT_TRUE(cuda_tree_sum(tree, targets, segments, core) == first);
   }
 }
 

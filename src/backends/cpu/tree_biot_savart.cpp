@@ -20,7 +20,7 @@
 #include "../morton_key.hpp"
 #include "backend.hpp"
 #include "point_octree.hpp"
-#include "segment_multipole.hpp"
+#include "../segment_multipole.hpp"
 
 namespace rotornoise::backends {
 namespace {

@@ -1,6 +1,7 @@
 // cuda tree code for the Biot–Savart sum (tree_biot_savart.hpp): Barnes &
-// Hut 1986 with the cpu tree code's second-order Cartesian expansion
-// (cpu/segment_multipole.hpp, whose comment derives it) and acceptance test.
+// Hut 1986 with the cpu tree code's second-order Cartesian expansion (the
+// host/device moment and velocity functions of segment_multipole.hpp, whose
+// comment derives them) and acceptance test.
 //
 // Build, every call, all on the device:
 //  1. Morton keys (21 bits an axis) of the segments' midpoints and of the
@@ -46,6 +47,7 @@
 #include "../forwarding_backend.hpp"
 #include "../induced_velocity_arguments.hpp"
 #include "../morton_key.hpp"
+#include "../segment_multipole.hpp"
 #include "backend.hpp"
 #include "segment_interaction.hpp"
 #include "tree_biot_savart.hpp"
@@ -62,8 +64,8 @@ constexpr int kStackSize = (kBranching - 1) * kMaxLevels + 2;
 constexpr int kWalkWarps = 8;  // warps per block of the walk
 constexpr int kBuildThreads = 256;
 constexpr int kBuildWarps = kBuildThreads / 32;
-/// A / (4 pi) (3), M / (4 pi) (9), traceless Q / (4 pi) (18): cpu::SegmentMultipole's layout.
-constexpr int kMoments = 30;
+/// Floats per cell: the moments of segment_multipole.hpp.
+constexpr int kMoments = kMultipoleMoments;
 /// As the cpu tree code: smaller cells are summed directly, which costs about
 /// as much as one expansion and is exact.
 constexpr int kMinExpansionSegments = 3;
@@ -255,8 +257,7 @@ __global__ void __launch_bounds__(kBuildThreads)
   const bool empty = scratch[0] == 0.0;
   __syncthreads();
 
-  // Pass 2: the farthest endpoint and the moments about the centre
-  // (cpu::SegmentMultipole::add, in the same layout).
+  // Pass 2: the farthest endpoint and the moments about the centre.
   double extent_squared = 0.0;
   double sums[kMoments] = {};
   for (int j = begin + static_cast<int>(threadIdx.x); j < end && !empty; j += kBuildThreads) {
@@ -272,24 +273,7 @@ __global__ void __launch_bounds__(kBuildThreads)
                                                b[0] * b[0] + b[1] * b[1] + b[2] * b[2]));
     const double l[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     const double d[3] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
-    const double scale = s.circulation / (4.0 * pi);
-    double second[6];
-    int m = 0;
-    for (int p = 0; p < 3; ++p) {
-      for (int q = p; q < 3; ++q) {
-        second[m++] = d[p] * d[q] + l[p] * l[q] / 12.0;
-      }
-    }
-    for (int p = 0; p < 3; ++p) {
-      const double alpha = l[p] * scale;
-      sums[p] += alpha;
-      for (int q = 0; q < 3; ++q) {
-        sums[3 + 3 * p + q] += alpha * d[q];
-      }
-      for (int k = 0; k < 6; ++k) {
-        sums[12 + 6 * p + k] += alpha * second[k];
-      }
-    }
+    add_segment_moments(sums, l, d, s.circulation / (4.0 * pi));
   }
   extent_squared = block_reduce<true>(extent_squared, scratch);
   for (int k = 0; k < kMoments; ++k) {
@@ -316,73 +300,10 @@ __global__ void __launch_bounds__(kBuildThreads)
   cell.centre = make_float4(static_cast<float>(centre[0]), static_cast<float>(centre[1]),
                             static_cast<float>(centre[2]), acceptance);
   cells[cell_index] = cell;
-  // Q traceless in its last two indices (grad^2 G = 0, segment_multipole.hpp).
-  for (int p = 0; p < 3; ++p) {
-    double* q = &sums[12 + 6 * p];
-    const double third_trace = (q[0] + q[3] + q[5]) / 3.0;
-    q[0] -= third_trace;
-    q[3] -= third_trace;
-    q[5] -= third_trace;
-  }
+  make_second_moment_traceless(sums);
   for (int k = 0; k < kMoments; ++k) {
     moments[static_cast<std::size_t>(cell_index) * kMoments + k] = static_cast<float>(sums[k]);
   }
-}
-
-/// cpu::SegmentMultipole::velocity<Order> in float: the velocity at r = x - c
-/// of the moments `m` (kMoments floats, read by the whole warp at once).
-template <int Order>
-__device__ __forceinline__ float3 expansion_velocity(float rx, float ry, float rz,
-                                                     const float* __restrict__ m) {
-  const float r2 = rx * rx + ry * ry + rz * rz;
-  const float inv_r = rsqrtf(r2);
-  const float inv_r2 = inv_r * inv_r;
-  const float inv_r3 = inv_r * inv_r2;
-  // Order 0: A x R / r^3.
-  float ux = (__ldg(m + 1) * rz - __ldg(m + 2) * ry) * inv_r3;
-  float uy = (__ldg(m + 2) * rx - __ldg(m + 0) * rz) * inv_r3;
-  float uz = (__ldg(m + 0) * ry - __ldg(m + 1) * rx) * inv_r3;
-  if constexpr (Order >= 1) {
-    // Order 1: -w / r^3 + 3 (M R) x R / r^5.
-    float f[9];
-#pragma unroll
-    for (int k = 0; k < 9; ++k) {
-      f[k] = __ldg(m + 3 + k);
-    }
-    const float wx = f[5] - f[7];
-    const float wy = f[6] - f[2];
-    const float wz = f[1] - f[3];
-    const float mx = f[0] * rx + f[1] * ry + f[2] * rz;
-    const float my = f[3] * rx + f[4] * ry + f[5] * rz;
-    const float mz = f[6] * rx + f[7] * ry + f[8] * rz;
-    const float inv_r5_3 = 3.0f * inv_r3 * inv_r2;
-    ux += -wx * inv_r3 + (my * rz - mz * ry) * inv_r5_3;
-    uy += -wy * inv_r3 + (mz * rx - mx * rz) * inv_r5_3;
-    uz += -wz * inv_r3 + (mx * ry - my * rx) * inv_r5_3;
-  }
-  if constexpr (Order >= 2) {
-    // Order 2: -3 v / r^5 + 15/2 (q x R) / r^7, P_ap = Q_ape R_e.
-    float p[9];
-#pragma unroll
-    for (int a = 0; a < 3; ++a) {
-      const float* q = m + 12 + 6 * a;
-      p[3 * a + 0] = __ldg(q + 0) * rx + __ldg(q + 1) * ry + __ldg(q + 2) * rz;
-      p[3 * a + 1] = __ldg(q + 1) * rx + __ldg(q + 3) * ry + __ldg(q + 4) * rz;
-      p[3 * a + 2] = __ldg(q + 2) * rx + __ldg(q + 4) * ry + __ldg(q + 5) * rz;
-    }
-    const float vx = p[5] - p[7];
-    const float vy = p[6] - p[2];
-    const float vz = p[1] - p[3];
-    const float qx = p[0] * rx + p[1] * ry + p[2] * rz;
-    const float qy = p[3] * rx + p[4] * ry + p[5] * rz;
-    const float qz = p[6] * rx + p[7] * ry + p[8] * rz;
-    const float inv_r5 = inv_r3 * inv_r2;
-    const float inv_r7 = inv_r5 * inv_r2;
-    ux += -3.0f * vx * inv_r5 + 7.5f * (qy * rz - qz * ry) * inv_r7;
-    uy += -3.0f * vy * inv_r5 + 7.5f * (qz * rx - qx * rz) * inv_r7;
-    uz += -3.0f * vz * inv_r5 + 7.5f * (qx * ry - qy * rx) * inv_r7;
-  }
-  return make_float3(ux, uy, uz);
 }
 
 __device__ __forceinline__ float warp_min(float value) {
@@ -446,11 +367,12 @@ __global__ void __launch_bounds__(kWalkWarps * 32)
     const float dy = fmaxf(fmaxf(low.y - cy, cy - high.y), 0.0f);
     const float dz = fmaxf(fmaxf(low.z - cz, cz - high.z), 0.0f);
     if (dx * dx + dy * dy + dz * dz > cell.centre.w) {
-      const float3 v = expansion_velocity<Order>(
-          p.x - cx, p.y - cy, p.z - cz, moments + static_cast<std::size_t>(node) * kMoments);
-      sum_x += v.x;
-      sum_y += v.y;
-      sum_z += v.z;
+      float v[3];
+      expansion_velocity<Order>(moments + static_cast<std::size_t>(node) * kMoments, p.x - cx,
+                                p.y - cy, p.z - cz, v);
+      sum_x += v[0];
+      sum_y += v[1];
+      sum_z += v[2];
       ++expansions;
     } else if (cell.child_count == 0) {
       const int count = cell.end - cell.begin;
@@ -501,6 +423,7 @@ unsigned blocks_for(long long items, int threads) {
 
 struct TreeBiotSavart::State {
   TreeCodeOptions options;
+  int device = 0;  // the device current at construction, where the stream and buffers live
   CudaStream stream;
   DeviceArray<Vec3> targets;
   DeviceArray<VortexSegment> segments;
@@ -508,6 +431,7 @@ struct TreeBiotSavart::State {
   DeviceArray<unsigned long long> keys[2];
   DeviceArray<int> order[2];
   DeviceArray<unsigned char> sort_storage;
+  std::size_t sort_storage_bytes = 0;
   DeviceArray<float4> sorted_targets;
   DeviceArray<float4> starts;
   DeviceArray<float4> vectors;
@@ -518,10 +442,43 @@ struct TreeBiotSavart::State {
   DeviceArray<double> velocities;
   DeviceArray<unsigned long long> work;
 
+  /// Room for a call of these sizes, all reserved before the call's first
+  /// launch: a buffer that grows is freed, and cudaFree waits for the device.
+  void reserve(std::size_t target_count, std::size_t segment_count, std::size_t cell_count);
   /// Sorts `count` keys (keys[0]) with their indices (order[0]); the sorted
   /// indices end in the returned buffer.
   int* sort_by_key(int count);
 };
+
+void TreeBiotSavart::State::reserve(std::size_t target_count, std::size_t segment_count,
+                                    std::size_t cell_count) {
+  const std::size_t largest = std::max(target_count, segment_count);
+  targets.reserve(target_count);
+  segments.reserve(segment_count);
+  sorted_segments.reserve(segment_count);
+  for (int k = 0; k < 2; ++k) {
+    keys[k].reserve(largest);
+    order[k].reserve(largest);
+  }
+  // The radix sort's scratch, for the larger of the call's two sorts.
+  cub::DoubleBuffer<unsigned long long> key_buffer(keys[0].data(), keys[1].data());
+  cub::DoubleBuffer<int> order_buffer(order[0].data(), order[1].data());
+  std::size_t bytes = 0;
+  check(cub::DeviceRadixSort::SortPairs(nullptr, bytes, key_buffer, order_buffer,
+                                        static_cast<int>(largest), 0, 63, stream.get()),
+        "cub::DeviceRadixSort (size query)");
+  sort_storage.reserve(std::max<std::size_t>(bytes, 1));
+  sort_storage_bytes = std::max(sort_storage_bytes, bytes);
+  sorted_targets.reserve(target_count);
+  starts.reserve(segment_count);
+  vectors.reserve(segment_count);
+  axes.reserve(segment_count);
+  cells.reserve(cell_count);
+  moments.reserve(cell_count * kMoments);
+  sorted_velocities.reserve(3 * target_count);
+  velocities.reserve(3 * target_count);
+  work.reserve(2);
+}
 
 int* TreeBiotSavart::State::sort_by_key(int count) {
   cub::DoubleBuffer<unsigned long long> key_buffer(keys[0].data(), keys[1].data());
@@ -530,14 +487,16 @@ int* TreeBiotSavart::State::sort_by_key(int count) {
   check(cub::DeviceRadixSort::SortPairs(nullptr, bytes, key_buffer, order_buffer, count, 0, 63,
                                         stream.get()),
         "cub::DeviceRadixSort (size query)");
-  check(
-      cub::DeviceRadixSort::SortPairs(sort_storage.reserve(std::max<std::size_t>(bytes, 1)), bytes,
-                                      key_buffer, order_buffer, count, 0, 63, stream.get()),
-      "cub::DeviceRadixSort");
+  if (bytes > sort_storage_bytes) {
+    throw std::logic_error("cuda tree code: radix sort scratch reserved too small");
+  }
+  check(cub::DeviceRadixSort::SortPairs(sort_storage.data(), bytes, key_buffer, order_buffer, count,
+                                        0, 63, stream.get()),
+        "cub::DeviceRadixSort");
   return order_buffer.Current();
 }
 
-TreeBiotSavart::TreeBiotSavart(const TreeCodeOptions& options) : state_(std::make_unique<State>()) {
+TreeBiotSavart::TreeBiotSavart(const TreeCodeOptions& options) {
   // As the cpu tree code checks them.
   if (!(options.opening_angle >= 0.0 && options.opening_angle < 1.0)) {
     throw std::invalid_argument("TreeBiotSavart: opening_angle must lie in [0, 1)");
@@ -545,7 +504,11 @@ TreeBiotSavart::TreeBiotSavart(const TreeCodeOptions& options) : state_(std::mak
   if (options.expansion_order < 0 || options.expansion_order > 2) {
     throw std::invalid_argument("TreeBiotSavart: expansion_order must be 0, 1 or 2");
   }
+  int device = 0;
+  check(cudaGetDevice(&device), "cudaGetDevice");
+  state_ = std::make_unique<State>();
   state_->options = options;
+  state_->device = device;
 }
 
 TreeBiotSavart::~TreeBiotSavart() = default;
@@ -561,41 +524,40 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
     return counts;
   }
   State& s = *state_;
-  const int target_count = checked_count(targets.size(), "targets");
+  // 3 per target: the velocity components are indexed in int.
+  checked_count(3 * targets.size(), "targets");
+  const int target_count = static_cast<int>(targets.size());
   const int segment_count = checked_count(segments.size(), "segments");
   const TreeShape shape = tree_shape(segment_count);
   const LocalFrame frame = local_frame(targets, segments);
   // The cube about the frame's origin with half side its half-diagonal holds every point.
   const double half_side = frame.radius;
+  check(cudaSetDevice(s.device), "cudaSetDevice");
+  s.reserve(targets.size(), segments.size(), static_cast<std::size_t>(shape.cells));
   const cudaStream_t stream = s.stream.get();
   constexpr int kThreads = 256;
 
-  Vec3* const device_targets = s.targets.reserve(targets.size());
-  VortexSegment* const device_segments = s.segments.reserve(segments.size());
+  Vec3* const device_targets = s.targets.data();
+  VortexSegment* const device_segments = s.segments.data();
   check(cudaMemcpyAsync(device_targets, targets.data(), targets.size_bytes(),
                         cudaMemcpyHostToDevice, stream),
         "cudaMemcpy of the targets");
   check(cudaMemcpyAsync(device_segments, segments.data(), segments.size_bytes(),
                         cudaMemcpyHostToDevice, stream),
         "cudaMemcpy of the segments");
-  const int largest = std::max(target_count, segment_count);
-  s.keys[0].reserve(largest);
-  s.keys[1].reserve(largest);
-  s.order[0].reserve(largest);
-  s.order[1].reserve(largest);
 
   // Segments: keys, sort, gather, the leaves' float layout.
   segment_keys_kernel<<<blocks_for(segment_count, kThreads), kThreads, 0, stream>>>(
       device_segments, segment_count, frame.origin, half_side, s.keys[0].data(), s.order[0].data());
   check(cudaGetLastError(), "segment_keys_kernel launch");
   const int* segment_order = s.sort_by_key(segment_count);
-  VortexSegment* const sorted = s.sorted_segments.reserve(segments.size());
+  VortexSegment* const sorted = s.sorted_segments.data();
   gather_segments_kernel<<<blocks_for(segment_count, kThreads), kThreads, 0, stream>>>(
       device_segments, segment_order, segment_count, sorted);
   check(cudaGetLastError(), "gather_segments_kernel launch");
-  float4* const starts = s.starts.reserve(segments.size());
-  float4* const vectors = s.vectors.reserve(segments.size());
-  float* const axes = s.axes.reserve(segments.size());
+  float4* const starts = s.starts.data();
+  float4* const vectors = s.vectors.data();
+  float* const axes = s.axes.data();
   with_core_model(core, [&](auto model) {
     prepare_segments_kernel<decltype(model)::value>
         <<<blocks_for(segment_count, kThreads), kThreads, 0, stream>>>(
@@ -605,8 +567,8 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
   check(cudaGetLastError(), "prepare_segments_kernel launch");
 
   // Cells.
-  TreeCell* const cells = s.cells.reserve(static_cast<std::size_t>(shape.cells));
-  float* const moments = s.moments.reserve(static_cast<std::size_t>(shape.cells) * kMoments);
+  TreeCell* const cells = s.cells.data();
+  float* const moments = s.moments.data();
   build_cells_kernel<<<static_cast<unsigned>(shape.cells), kBuildThreads, 0, stream>>>(
       sorted, segment_count, frame.origin, shape, s.options.opening_angle, cells, moments);
   check(cudaGetLastError(), "build_cells_kernel launch");
@@ -616,15 +578,15 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
       device_targets, target_count, frame.origin, half_side, s.keys[0].data(), s.order[0].data());
   check(cudaGetLastError(), "target_keys_kernel launch");
   const int* target_order = s.sort_by_key(target_count);
-  float4* const sorted_targets = s.sorted_targets.reserve(targets.size());
+  float4* const sorted_targets = s.sorted_targets.data();
   gather_targets_kernel<<<blocks_for(target_count, kThreads), kThreads, 0, stream>>>(
       device_targets, target_order, target_count, frame.origin, sorted_targets);
   check(cudaGetLastError(), "gather_targets_kernel launch");
 
   // Walk, then the velocities back in the caller's order.
-  double* const sorted_velocities = s.sorted_velocities.reserve(3 * targets.size());
-  double* const device_velocities = s.velocities.reserve(3 * targets.size());
-  unsigned long long* const work = s.work.reserve(2);
+  double* const sorted_velocities = s.sorted_velocities.data();
+  double* const device_velocities = s.velocities.data();
+  unsigned long long* const work = s.work.data();
   check(cudaMemsetAsync(work, 0, 2 * sizeof(unsigned long long), stream), "cudaMemset");
   const unsigned walk_blocks = blocks_for(target_count, kWalkWarps * 32);
   with_core_model(core, [&](auto model) {

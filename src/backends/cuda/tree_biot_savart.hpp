@@ -23,16 +23,19 @@ namespace rotornoise::backends::cuda {
 class TreeBiotSavart {
  public:
   /// Throws std::invalid_argument for options outside their ranges (as the
-  /// cpu tree code; leaf_size is ignored: leaves hold 32 segments).
+  /// cpu tree code; leaf_size is ignored: leaves hold 32 segments), and
+  /// std::runtime_error when no CUDA device can be used.
   explicit TreeBiotSavart(const TreeCodeOptions& options);
   ~TreeBiotSavart();
   TreeBiotSavart(const TreeBiotSavart&) = delete;
   TreeBiotSavart& operator=(const TreeBiotSavart&) = delete;
 
-  /// The contract of Backend::induced_velocities, on the current device.
-  /// Returns the work done (target–segment pairs summed directly and
-  /// target–cell expansions). Device buffers are kept between calls; not
-  /// thread-safe (the caller serialises calls).
+  /// The contract of Backend::induced_velocities, on the device that was
+  /// current at construction. Returns the work done: target–segment pairs
+  /// summed directly (a leaf is summed whole, so its segments that induce
+  /// nothing count too, unlike the cpu tree code's count) and target–cell
+  /// expansions. Device buffers are kept between calls; not thread-safe
+  /// (the caller serialises calls).
   TreeCodeCounts induced_velocities(std::span<const Vec3> targets,
                                     std::span<const VortexSegment> segments, VortexCoreModel core,
                                     std::span<Vec3> velocities);
