@@ -82,7 +82,7 @@ struct TreeShape {
 
 TreeShape tree_shape(int segments) {
   TreeShape shape;
-  int count = (segments + kLeafSize - 1) / kLeafSize;
+  int count = static_cast<int>((static_cast<long long>(segments) + kLeafSize - 1) / kLeafSize);
   while (true) {
     if (shape.levels == kMaxLevels) {
       throw std::length_error("cuda tree code: too many segments");
