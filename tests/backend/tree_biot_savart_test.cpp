@@ -74,17 +74,7 @@ TEST(TreeBiotSavart, OpeningAngleZeroIsTheDirectSum) {
             segments.begin(), segments.end(),
             [](const VortexSegment& s) { return s.circulation != 0.0 && s.end != s.start; }));
         EXPECT_EQ(counts.direct_interactions, kept * targets.size());
-        const double radius = consistency::half_diagonal(targets, segments);
-        int failures = 0;
-        for (std::size_t i = 0; i < targets.size() && failures < 5; ++i) {
-          const double allowed =
-              consistency::allowed_error(targets[i], segments, core, kTolerance, radius);
-          if (!(norm(actual[i] - expected[i]) <= allowed)) {
-            ++failures;
-            ADD_FAILURE() << "target " << i << ": error " << norm(actual[i] - expected[i])
-                          << " > allowed " << allowed;
-          }
-        }
+        tree_test::expect_within_tolerance(targets, segments, core, kTolerance, actual, expected);
       }
     }
   }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "backend/backend_tolerance.hpp"
 #include "backend/random_vortex_inputs.hpp"
 #include "rotornoise/backends/backend.hpp"
 #include "rotornoise/backends/tree_biot_savart.hpp"
@@ -168,6 +169,25 @@ inline constexpr ErrorBound kRandomCloudBounds[] = {
 /// vorticity cancels, so the velocity is smaller against the cells' moments.
 inline constexpr ErrorBound kHelicalSheetBounds[] = {
     {0.3, 1.5e-3, 8e-4}, {0.5, 1.1e-2, 6e-3}, {0.7, 2.6e-2, 2e-2}};
+
+/// Every target's velocity within `tolerance` of the reference's
+/// (consistency::allowed_error); the first 5 failures are reported.
+inline void expect_within_tolerance(std::span<const Vec3> targets,
+                                    std::span<const VortexSegment> segments, VortexCoreModel core,
+                                    const consistency::Tolerance& tolerance,
+                                    std::span<const Vec3> actual, std::span<const Vec3> expected) {
+  const double radius = consistency::half_diagonal(targets, segments);
+  int failures = 0;
+  for (std::size_t i = 0; i < targets.size() && failures < 5; ++i) {
+    const double error = norm(actual[i] - expected[i]);
+    const double allowed =
+        consistency::allowed_error(targets[i], segments, core, tolerance, radius);
+    if (!(error <= allowed)) {
+      ++failures;
+      ADD_FAILURE() << "target " << i << ": |error| " << error << " > allowed " << allowed;
+    }
+  }
+}
 
 /// A tree code's velocities at opening angle theta, its work in `counts`.
 using TreeSum =

@@ -65,17 +65,7 @@ std::vector<Vec3> cuda_tree_sum(cuda::TreeBiotSavart& tree, std::span<const Vec3
 void expect_within_cuda_tolerance(std::span<const Vec3> targets,
                                   std::span<const VortexSegment> segments, VortexCoreModel core,
                                   std::span<const Vec3> actual, std::span<const Vec3> expected) {
-  const double radius = consistency::half_diagonal(targets, segments);
-  int failures = 0;
-  for (std::size_t i = 0; i < targets.size() && failures < 5; ++i) {
-    const double error = norm(actual[i] - expected[i]);
-    const double allowed =
-        consistency::allowed_error(targets[i], segments, core, kCudaTolerance, radius);
-    if (!(error <= allowed)) {
-      ++failures;
-      ADD_FAILURE() << "target " << i << ": |error| " << error << " > allowed " << allowed;
-    }
-  }
+  tree_test::expect_within_tolerance(targets, segments, core, kCudaTolerance, actual, expected);
 }
 
 TEST_F(CudaTreeCode, OpeningAngleZeroIsTheDirectSumInFloat) {

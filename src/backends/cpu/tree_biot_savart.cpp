@@ -18,9 +18,10 @@
 #include <vector>
 
 #include "../morton_key.hpp"
+#include "../segment_multipole.hpp"
+#include "../tree_code_options.hpp"
 #include "backend.hpp"
 #include "point_octree.hpp"
-#include "../segment_multipole.hpp"
 
 namespace rotornoise::backends {
 namespace {
@@ -68,15 +69,9 @@ struct TreeBiotSavart::Impl {
 TreeBiotSavart::Impl::Impl(std::span<const VortexSegment> input, VortexCoreModel core_model,
                            const TreeCodeOptions& tree_options)
     : core(core_model), options(tree_options) {
-  if (!(options.opening_angle >= 0.0 && options.opening_angle < 1.0)) {
-    // The expansion converges only for cells seen under an angle below 1.
-    throw std::invalid_argument("TreeBiotSavart: opening_angle must lie in [0, 1)");
-  }
+  check_opening_angle_and_order(options);
   if (options.leaf_size == 0) {
     throw std::invalid_argument("TreeBiotSavart: leaf_size must be at least 1");
-  }
-  if (options.expansion_order < 0 || options.expansion_order > 2) {
-    throw std::invalid_argument("TreeBiotSavart: expansion_order must be 0, 1 or 2");
   }
   // Segments the reference kernel maps to zero everywhere stay out of the tree.
   std::vector<VortexSegment> kept;

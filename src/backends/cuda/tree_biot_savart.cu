@@ -35,19 +35,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cub/device/device_radix_sort.cuh>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "../factories.hpp"
-#include "../forwarding_backend.hpp"
 #include "../induced_velocity_arguments.hpp"
 #include "../morton_key.hpp"
 #include "../segment_multipole.hpp"
+#include "../tree_code_options.hpp"
 #include "backend.hpp"
 #include "segment_interaction.hpp"
 #include "tree_biot_savart.hpp"
@@ -497,13 +497,7 @@ int* TreeBiotSavart::State::sort_by_key(int count) {
 }
 
 TreeBiotSavart::TreeBiotSavart(const TreeCodeOptions& options) {
-  // As the cpu tree code checks them.
-  if (!(options.opening_angle >= 0.0 && options.opening_angle < 1.0)) {
-    throw std::invalid_argument("TreeBiotSavart: opening_angle must lie in [0, 1)");
-  }
-  if (options.expansion_order < 0 || options.expansion_order > 2) {
-    throw std::invalid_argument("TreeBiotSavart: expansion_order must be 0, 1 or 2");
-  }
+  check_opening_angle_and_order(options);
   int device = 0;
   check(cudaGetDevice(&device), "cudaGetDevice");
   state_ = std::make_unique<State>();
@@ -626,47 +620,24 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
   return counts;
 }
 
-namespace {
-
-/// with_biot_savart_summation's back-end on a cuda back-end: sums of at least
-/// min_segments segments on the GPU tree code, the others direct.
-class CudaTreeCodeBackend final : public ForwardingBackend {
- public:
-  CudaTreeCodeBackend(std::unique_ptr<Backend> direct, const TreeCodeOptions& options,
-                      std::size_t min_segments)
-      : ForwardingBackend(std::move(direct)), min_segments_(min_segments), tree_(options) {}
-  std::string description() const override {
-    char text[96];
-    std::snprintf(text, sizeof text,
-                  "; Biot-Savart of %zu or more segments: cuda tree code, theta %g", min_segments_,
-                  tree_.options().opening_angle);
-    return wrapped().description() + text;
-  }
-  void induced_velocities(std::span<const Vec3> targets, std::span<const VortexSegment> segments,
-                          VortexCoreModel core, std::span<Vec3> velocities) const override {
-    if (segments.size() < min_segments_) {
-      wrapped().induced_velocities(targets, segments, core, velocities);
-      return;
-    }
-    const std::lock_guard lock(mutex_);
-    tree_.induced_velocities(targets, segments, core, velocities);
-  }
-
- private:
-  std::size_t min_segments_;
-  mutable std::mutex mutex_;
-  mutable TreeBiotSavart tree_;
-};
-
-}  // namespace
 }  // namespace rotornoise::backends::cuda
 
 namespace rotornoise::backends {
 
-std::unique_ptr<Backend> make_cuda_tree_code_backend(std::unique_ptr<Backend> direct,
-                                                     const TreeCodeOptions& options,
-                                                     std::size_t min_segments) {
-  return std::make_unique<cuda::CudaTreeCodeBackend>(std::move(direct), options, min_segments);
+BiotSavartSum make_cuda_tree_sum(const TreeCodeOptions& options) {
+  // Shared by the copies of the returned function; the mutex serialises the
+  // calls, which share the tree code's device buffers.
+  struct Shared {
+    std::mutex mutex;
+    cuda::TreeBiotSavart tree;
+    explicit Shared(const TreeCodeOptions& o) : tree(o) {}
+  };
+  const auto shared = std::make_shared<Shared>(options);
+  return [shared](std::span<const Vec3> targets, std::span<const VortexSegment> segments,
+                  VortexCoreModel core, std::span<Vec3> velocities) {
+    const std::lock_guard lock(shared->mutex);
+    shared->tree.induced_velocities(targets, segments, core, velocities);
+  };
 }
 
 }  // namespace rotornoise::backends
