@@ -12,7 +12,10 @@
 // directions as N grows. Targets are the segment midpoints, as the loads stage
 // of the solver uses.
 //
-// Counters: `interactions_per_second` is N^2 / wall time for both, so the
+// The cuda benchmarks also take T targets (every N / T-th midpoint) on the N
+// segments: the solver's calls of few targets on a large wake.
+//
+// Counters: `interactions_per_second` is targets x segments / wall time for both, so the
 // tree code's figure is the direct-sum-equivalent rate; `max_rel_error` and
 // `rms_rel_error` are against the cpu direct sum (max |u - v| / max |v| and
 // sqrt(sum |u - v|^2 / sum |v|^2)) at every max(1, N / 2000)-th target;
@@ -99,8 +102,22 @@ Inputs helical_wake(std::size_t count) {
   return inputs;
 }
 
-void set_rate_counter(benchmark::State& state, std::size_t count) {
-  const double interactions = static_cast<double>(count) * static_cast<double>(count);
+/// Every `targets.size() / count`-th target of `inputs` (evenly spaced along
+/// the wake), for the calls of few targets on many segments that the solver
+/// makes (the right-hand side and the loads).
+Inputs with_targets(Inputs inputs, std::size_t count) {
+  std::vector<Vec3> targets;
+  const std::size_t stride = std::max<std::size_t>(1, inputs.targets.size() / count);
+  for (std::size_t i = 0; i < inputs.targets.size() && targets.size() < count; i += stride) {
+    targets.push_back(inputs.targets[i]);
+  }
+  inputs.targets = targets;
+  return inputs;
+}
+
+void set_rate_counter(benchmark::State& state, const Inputs& inputs) {
+  const double interactions =
+      static_cast<double>(inputs.targets.size()) * static_cast<double>(inputs.segments.size());
   state.counters["interactions_per_second"] =
       benchmark::Counter(interactions, benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -139,13 +156,11 @@ void set_accuracy_counters(benchmark::State& state, const Inputs& inputs,
       static_cast<double>(counts.expansion_interactions) / static_cast<double>(count);
 }
 
-/// One back-end's direct sum of the N x N problem, every call a whole
+/// One back-end's direct sum of `inputs`, every call a whole
 /// Backend::induced_velocities (for cuda: copies to the device and back included).
-void time_direct_sum(benchmark::State& state, BackendKind kind) {
-  const auto count = static_cast<std::size_t>(state.range(0));
-  const Inputs inputs = helical_wake(count);
+void time_direct_sum(benchmark::State& state, BackendKind kind, const Inputs& inputs) {
   const std::unique_ptr<Backend> backend = make_backend(kind);
-  std::vector<Vec3> velocities(count);
+  std::vector<Vec3> velocities(inputs.targets.size());
   for (auto _ : state) {
     backend->induced_velocities(inputs.targets, inputs.segments, VortexCoreModel::vatistas,
                                 velocities);
@@ -153,10 +168,12 @@ void time_direct_sum(benchmark::State& state, BackendKind kind) {
     benchmark::ClobberMemory();
   }
   state.SetLabel(backend->description());
-  set_rate_counter(state, count);
+  set_rate_counter(state, inputs);
 }
 
-void direct_sum(benchmark::State& state) { time_direct_sum(state, BackendKind::cpu); }
+void direct_sum(benchmark::State& state) {
+  time_direct_sum(state, BackendKind::cpu, helical_wake(static_cast<std::size_t>(state.range(0))));
+}
 
 void tree_code(benchmark::State& state) {
   const auto count = static_cast<std::size_t>(state.range(0));
@@ -171,7 +188,7 @@ void tree_code(benchmark::State& state) {
     benchmark::DoNotOptimize(velocities.data());
     benchmark::ClobberMemory();
   }
-  set_rate_counter(state, count);
+  set_rate_counter(state, inputs);
 
   const auto start = std::chrono::steady_clock::now();
   const TreeBiotSavart tree(inputs.segments, VortexCoreModel::vatistas, options);
@@ -231,9 +248,20 @@ bool skip_without_gpu(benchmark::State& state) {
   return false;
 }
 
+/// N segments (argument 0) and T targets (argument `targets_argument`; 0: the
+/// N midpoints).
+Inputs cuda_inputs(const benchmark::State& state, int targets_argument) {
+  const auto count = static_cast<std::size_t>(state.range(0));
+  Inputs inputs = helical_wake(count);
+  if (const auto targets = static_cast<std::size_t>(state.range(targets_argument)); targets > 0) {
+    inputs = with_targets(inputs, targets);
+  }
+  return inputs;
+}
+
 void cuda_direct_sum(benchmark::State& state) {
   if (!skip_without_gpu(state)) {
-    time_direct_sum(state, BackendKind::cuda);
+    time_direct_sum(state, BackendKind::cuda, cuda_inputs(state, 1));
   }
 }
 
@@ -241,11 +269,10 @@ void cuda_tree_code(benchmark::State& state) {
   if (skip_without_gpu(state)) {
     return;
   }
-  const auto count = static_cast<std::size_t>(state.range(0));
   const TreeCodeOptions options{static_cast<double>(state.range(1)) / 10.0, 32, 2};
-  const Inputs inputs = helical_wake(count);
+  const Inputs inputs = cuda_inputs(state, 2);
   cuda::TreeBiotSavart tree(options);
-  std::vector<Vec3> velocities(count);
+  std::vector<Vec3> velocities(inputs.targets.size());
   TreeCodeCounts counts;
   for (auto _ : state) {
     counts = tree.induced_velocities(inputs.targets, inputs.segments, VortexCoreModel::vatistas,
@@ -253,38 +280,62 @@ void cuda_tree_code(benchmark::State& state) {
     benchmark::DoNotOptimize(velocities.data());
     benchmark::ClobberMemory();
   }
-  set_rate_counter(state, count);
+  set_rate_counter(state, inputs);
   set_accuracy_counters(state, inputs, velocities, counts);
   state.SetLabel("cuda tree code, theta " + std::to_string(options.opening_angle).substr(0, 3) +
                  ", leaf 32, order 2");
 }
 
+// Args: N, 0 (N x N).
 BENCHMARK(cuda_direct_sum)
-    ->Arg(1000)
-    ->Arg(3000)
-    ->Arg(10000)
-    ->Arg(30000)
-    ->Arg(100000)
+    ->Args({1000, 0})
+    ->Args({3000, 0})
+    ->Args({10000, 0})
+    ->Args({30000, 0})
+    ->Args({100000, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.3)
     ->UseRealTime();
 BENCHMARK(cuda_direct_sum)
-    ->Arg(300000)
-    ->Arg(1000000)
+    ->Args({300000, 0})
+    ->Args({1000000, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->UseRealTime();
-// Args: N, 10 theta.
+// Args: N segments, T targets (the solver's right-hand side and loads: about
+// 1 000 collocation points or 2 000 segment midpoints on a large wake).
+BENCHMARK(cuda_direct_sum)
+    ->Args({100000, 1000})
+    ->Args({100000, 3000})
+    ->Args({100000, 10000})
+    ->Args({300000, 1000})
+    ->Args({1000000, 1000})
+    ->Args({1000000, 10000})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.3)
+    ->UseRealTime();
+// Args: N, 10 theta, 0 (N x N).
 BENCHMARK(cuda_tree_code)
-    ->Args({1000, 5})
-    ->Args({3000, 5})
-    ->Args({10000, 5})
-    ->Args({30000, 5})
-    ->Args({100000, 5})
-    ->Args({300000, 5})
-    ->Args({1000000, 5})
-    ->Args({100000, 3})
-    ->Args({100000, 7})
+    ->Args({1000, 5, 0})
+    ->Args({3000, 5, 0})
+    ->Args({10000, 5, 0})
+    ->Args({30000, 5, 0})
+    ->Args({100000, 5, 0})
+    ->Args({300000, 5, 0})
+    ->Args({1000000, 5, 0})
+    ->Args({100000, 3, 0})
+    ->Args({100000, 7, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.3)
+    ->UseRealTime();
+// Args: N segments, 10 theta, T targets.
+BENCHMARK(cuda_tree_code)
+    ->Args({100000, 5, 1000})
+    ->Args({100000, 5, 3000})
+    ->Args({100000, 5, 10000})
+    ->Args({300000, 5, 1000})
+    ->Args({1000000, 5, 1000})
+    ->Args({1000000, 5, 10000})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.3)
     ->UseRealTime();

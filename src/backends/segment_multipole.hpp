@@ -76,6 +76,32 @@ RN_HOST_DEVICE inline void add_segment_moments(Real* m, const Real (&l)[3], cons
   }
 }
 
+/// Adds the raw moments `child` of a group about its centre, moved to a
+/// centre `t` behind it (t = child centre - new centre), to `m`. Exact, since
+/// the moments are polynomial in d: with d' = d + t,
+///   A' = A,  M'_ab = M_ab + A_a t_b,
+///   Q'_abe = Q_abe + M_ab t_e + M_ae t_b + A_a t_b t_e
+/// (the l l / 12 part moves with Q). Both Q raw: the trace is removed once,
+/// from the sum, by make_second_moment_traceless.
+template <typename Real>
+RN_HOST_DEVICE inline void add_translated_moments(Real* m, const Real* child, const Real (&t)[3]) {
+  for (int a = 0; a < 3; ++a) {
+    const Real alpha = child[a];
+    const Real* first = child + 3 + 3 * a;  // M_a.
+    m[a] += alpha;
+    for (int b = 0; b < 3; ++b) {
+      m[3 + 3 * a + b] += first[b] + alpha * t[b];
+    }
+    int n = 0;
+    for (int b = 0; b < 3; ++b) {
+      for (int e = b; e < 3; ++e, ++n) {
+        m[12 + 6 * a + n] +=
+            child[12 + 6 * a + n] + first[b] * t[e] + first[e] * t[b] + alpha * t[b] * t[e];
+      }
+    }
+  }
+}
+
 /// Removes the trace of Q in (b, e), which induces nothing (grad^2 G = 0).
 template <typename Real>
 RN_HOST_DEVICE inline void make_second_moment_traceless(Real* m) {

@@ -11,7 +11,8 @@
 namespace rotornoise::backends {
 namespace {
 
-/// The crossovers of tree_min_segments (docs/performance.md, "Tree code").
+/// The crossovers of tree_min_segments (docs/performance.md: "Tree code" for
+/// the cpu, 2026-12-14 for cuda).
 constexpr std::size_t kCpuTreeMinSegments = 300;
 constexpr std::size_t kCudaTreeMinSegments = 20000;
 

@@ -238,6 +238,42 @@ TEST(TreeBiotSavart, ExpansionInFloatIsTheDoubleOneToFloatRoundOff) {
   }
 }
 
+TEST(TreeBiotSavart, TranslatedMomentsAreTheMomentsAboutTheNewCentre) {
+  // The cuda tree code sums a cell's moments from its children's, moved to
+  // its centre (add_translated_moments). Moving is exact algebra, so the sums
+  // must agree with the moments taken about the new centre directly to double
+  // round-off: terms of size |alpha| |d|^2 <= 1 summed over 60 segments in
+  // two orders differ by some 1e-15; 1e-13 of the largest moment allows for
+  // the largest moment being smaller than some terms.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Vec3 parent = kOffset;
+  const std::array<Vec3, 3> child_centres = {
+      parent + Vec3{0.4, -0.1, 0.2}, parent + Vec3{-0.3, 0.5, 0.0}, parent + Vec3{0.1, 0.2, -0.6}};
+  cpu::SegmentMultipole direct(parent);
+  std::array<double, kMultipoleMoments> moved{};
+  for (const Vec3& c : child_centres) {
+    cpu::SegmentMultipole child(c);
+    for (int j = 0; j < 20; ++j) {
+      const Vec3 start = c + random_direction(rng) * (0.3 * unit(rng));
+      const VortexSegment segment{start, start + random_direction(rng) * 0.2, unit(rng) - 0.5,
+                                  0.02};
+      child.add(segment);
+      direct.add(segment);
+    }
+    const Vec3 t = c - parent;
+    const double tv[3] = {t.x, t.y, t.z};
+    add_translated_moments(moved.data(), child.moments.data(), tv);
+  }
+  double largest = 0.0;
+  for (double value : direct.moments) {
+    largest = std::max(largest, std::abs(value));
+  }
+  for (int k = 0; k < kMultipoleMoments; ++k) {
+    EXPECT_NEAR(moved[k], direct.moments[k], 1e-13 * largest) << "moment " << k;
+  }
+}
+
 TEST(TreeBiotSavart, CellExpansionConvergesAtItsOrderInTheFarField) {
   // One cell of 40 random segments within about 0.5 of c, seen from distance
   // D: the truncation error after order p is O(rho^(p+1) / D^(p+3)), so the

@@ -30,8 +30,9 @@ struct BiotSavartSettings {
 
 /// settings.min_segments, else the crossover measured for `kind`: 300 on the
 /// cpu (2 cores: the tree code at theta = 0.5 matched the direct sum at 100
-/// segments and was 1.5 times faster at 300); 20 000 on cuda, provisional (not yet
-/// measured on a GPU).
+/// segments and was 1.5 times faster at 300); 20 000 on cuda (an H100: the cuda
+/// tree code at theta = 0.5 was 1.7 times slower than the direct sum at 1e4 x 1e4
+/// and 1.2 times faster at 3e4 x 3e4; docs/performance.md, 2026-12-14).
 std::size_t tree_min_segments(const BiotSavartSettings& settings, BackendKind kind);
 
 std::string_view to_string(BiotSavartSummation summation);

@@ -25,13 +25,16 @@
 // the direct kernel's interaction (same cores and degenerate cases) and any
 // other cell is opened. The decisions are the warp's, so its lanes never
 // diverge. Expansions are evaluated in float and added in double, as are the
-// float sums of each leaf (at most 32 interactions, kFloatRun).
+// float sums of each leaf (at most 32 interactions, kFloatRun). A call of few
+// targets has few such warps, so the sources are split too (WalkSplit): each
+// warp walks the subtrees of a run of cells of one level for its group, and
+// the runs' sums are added per target in a fixed order.
 //
 // Accuracy: the group test accepts a cell only where the cpu per-target test
 // would, so the truncation error is bounded as the cpu tree code's at the same
 // theta (docs/performance.md measures both); float adds some 1e-6 relative.
-// Deterministic: no atomics on the velocities (the work counters use integer
-// atomics).
+// Deterministic: no atomics on the velocities or the moments (the work
+// counters and the extents, a maximum, use integer atomics).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -59,11 +62,14 @@ constexpr int kLeafSize = 32;  // one segment per lane
 constexpr int kBranching = 8;
 /// Levels of the widest tree: 32 * 8^10 > 2^31 segments (checked_count's limit).
 constexpr int kMaxLevels = 12;
-/// A walk pops one cell and pushes at most 8: at most 7 per level stay behind.
-constexpr int kStackSize = (kBranching - 1) * kMaxLevels + 2;
+/// A walk starts from at most 8 cells of one level (WalkSplit), pops one
+/// cell and pushes at most 8: at most 7 per level below stay behind.
+constexpr int kStackSize = kBranching + (kBranching - 1) * kMaxLevels;
 constexpr int kWalkWarps = 8;  // warps per block of the walk
+/// Walk warps wanted per multiprocessor: the sources are split until the walk
+/// has about this many (WalkSplit), so that few targets still fill the GPU.
+constexpr int kWalkWarpsPerMultiprocessor = 32;
 constexpr int kBuildThreads = 256;
-constexpr int kBuildWarps = kBuildThreads / 32;
 /// Floats per cell: the moments of segment_multipole.hpp.
 constexpr int kMoments = kMultipoleMoments;
 /// As the cpu tree code: smaller cells are summed directly, which costs about
@@ -112,12 +118,6 @@ struct TreeCell {
   int child_count;  // 0: a leaf
 };
 
-__device__ __forceinline__ void include_point(double3& low, double3& high, double x, double y,
-                                              double z) {
-  low = make_double3(fmin(low.x, x), fmin(low.y, y), fmin(low.z, z));
-  high = make_double3(fmax(high.x, x), fmax(high.y, y), fmax(high.z, z));
-}
-
 __global__ void segment_keys_kernel(const VortexSegment* __restrict__ segments, int count,
                                     Vec3 origin, double half_side,
                                     unsigned long long* __restrict__ keys,
@@ -163,32 +163,29 @@ __global__ void gather_targets_kernel(const Vec3* __restrict__ targets,
   }
 }
 
-__global__ void scatter_velocities_kernel(const double* __restrict__ sorted,
+/// Sums the walk's partial velocities of each sorted target over the source
+/// chunks, in chunk order (deterministic), into the caller's order.
+__global__ void scatter_velocities_kernel(const double* __restrict__ partials, int chunks,
                                           const int* __restrict__ order, int count,
                                           double* __restrict__ velocities) {
   const int index = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
   if (index < 3 * count) {
+    const std::size_t stride = 3 * static_cast<std::size_t>(count);
+    double sum = 0.0;
+    for (int chunk = 0; chunk < chunks; ++chunk) {
+      sum += partials[chunk * stride + index];
+    }
     const int k = index / 3;
-    velocities[3 * order[k] + index % 3] = sorted[index];
+    velocities[3 * order[k] + index % 3] = sum;
   }
 }
 
-/// The block's sum (Max: maximum) of one value per thread, in thread 0.
+/// The warp's sum (Max: maximum) of one value per lane, in every lane.
 template <bool Max>
-__device__ __forceinline__ double block_reduce(double value, double* scratch) {
+__device__ __forceinline__ double warp_reduce(double value) {
   for (int offset = 16; offset > 0; offset /= 2) {
-    const double other = __shfl_down_sync(kFullWarp, value, offset);
+    const double other = __shfl_xor_sync(kFullWarp, value, offset);
     value = Max ? fmax(value, other) : value + other;
-  }
-  __syncthreads();  // scratch is free
-  if (threadIdx.x % 32 == 0) {
-    scratch[threadIdx.x / 32] = value;
-  }
-  __syncthreads();
-  if (threadIdx.x == 0) {
-    for (int w = 1; w < kBuildWarps; ++w) {
-      value = Max ? fmax(value, scratch[w]) : value + scratch[w];
-    }
   }
   return value;
 }
@@ -200,15 +197,181 @@ __device__ __forceinline__ bool induces(const VortexSegment& s) {
          (s.end.x != s.start.x || s.end.y != s.start.y || s.end.z != s.start.z);
 }
 
-/// One block per cell: its range and children from its index (TreeShape),
-/// then its centre, acceptance distance and moments from its segments.
+/// What the build sums per cell, in double in the call's local frame, before
+/// the cells are written (finish_cells_kernel).
+struct CellSums {
+  double* moments;  // cells x kMoments, raw (Q with its trace)
+  double* boxes;    // cells x 6: the endpoints' box, low xyz then high xyz
+  double* centres;  // cells x 3: the box's middle (0 for an empty cell)
+  double* cores;    // the largest core radius
+  int* kept;        // the segments that induce
+  /// The squared distance from the centre to the farthest endpoint, as the
+  /// bits of a non-negative double (which order as the double), for atomicMax.
+  unsigned long long* extents;
+};
+
+/// Level 0: one warp per leaf, one lane per segment; the box, centre, largest
+/// core, extent and moments of the leaf's segments.
 __global__ void __launch_bounds__(kBuildThreads)
-    build_cells_kernel(const VortexSegment* __restrict__ sorted, int count, Vec3 origin,
-                       TreeShape shape, double opening_angle, TreeCell* __restrict__ cells,
-                       float* __restrict__ moments) {
-  __shared__ double scratch[kBuildWarps];
-  __shared__ double shared_centre[3];
-  const int cell_index = static_cast<int>(blockIdx.x);
+    build_leaves_kernel(const VortexSegment* __restrict__ sorted, int count, Vec3 origin,
+                        int leaf_count, int leaf_offset, CellSums sums) {
+  const int leaf = static_cast<int>((blockIdx.x * blockDim.x + threadIdx.x) / 32);
+  const int lane = static_cast<int>(threadIdx.x % 32);
+  if (leaf >= leaf_count) {
+    return;  // the whole warp
+  }
+  const int j = leaf * kLeafSize + lane;
+  VortexSegment segment{};
+  if (j < count) {
+    segment = sorted[j];
+  }
+  const bool live = j < count && induces(segment);
+  double a[3] = {segment.start.x - origin.x, segment.start.y - origin.y,
+                 segment.start.z - origin.z};
+  double b[3] = {segment.end.x - origin.x, segment.end.y - origin.y, segment.end.z - origin.z};
+  double low[3];
+  double high[3];
+  for (int k = 0; k < 3; ++k) {
+    // Minima as maxima of the negatives.
+    low[k] = -warp_reduce<true>(live ? -fmin(a[k], b[k]) : -INFINITY);
+    high[k] = warp_reduce<true>(live ? fmax(a[k], b[k]) : -INFINITY);
+  }
+  const double largest_core = warp_reduce<true>(live ? fabs(segment.core_radius) : 0.0);
+  const int kept = __popc(__ballot_sync(kFullWarp, live));
+  double centre[3];
+  for (int k = 0; k < 3; ++k) {
+    // An empty cell's box is inverted (infinite): give it a finite centre.
+    centre[k] = kept == 0 ? 0.0 : 0.5 * (low[k] + high[k]);
+    a[k] -= centre[k];
+    b[k] -= centre[k];
+  }
+  const double extent_squared = warp_reduce<true>(
+      live ? fmax(a[0] * a[0] + a[1] * a[1] + a[2] * a[2], b[0] * b[0] + b[1] * b[1] + b[2] * b[2])
+           : 0.0);
+  double moments[kMoments] = {};
+  if (live) {
+    const double l[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double d[3] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+    add_segment_moments(moments, l, d, segment.circulation / (4.0 * pi));
+  }
+  for (int k = 0; k < kMoments; ++k) {
+    moments[k] = warp_reduce<false>(moments[k]);
+  }
+  if (lane != 0) {
+    return;
+  }
+  const int cell = leaf_offset + leaf;
+  for (int k = 0; k < kMoments; ++k) {
+    sums.moments[static_cast<std::size_t>(cell) * kMoments + k] = moments[k];
+  }
+  for (int k = 0; k < 3; ++k) {
+    sums.boxes[6 * cell + k] = low[k];
+    sums.boxes[6 * cell + 3 + k] = high[k];
+    sums.centres[3 * cell + k] = centre[k];
+  }
+  sums.cores[cell] = largest_core;
+  sums.kept[cell] = kept;
+  sums.extents[cell] = static_cast<unsigned long long>(__double_as_longlong(extent_squared));
+}
+
+/// Level `level` >= 1, one thread per cell, from its children: the union of
+/// their boxes, its centre, the largest core and the children's moments moved
+/// to the centre (exact: add_translated_moments). The extent needs the
+/// segments (cell_extents_kernel).
+__global__ void build_level_kernel(TreeShape shape, int level, CellSums sums) {
+  const int index = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
+  if (index >= shape.count[level]) {
+    return;
+  }
+  const int cell = shape.offset[level] + index;
+  const int first_child = shape.offset[level - 1] + kBranching * index;
+  const int children = min(kBranching, shape.count[level - 1] - kBranching * index);
+  double low[3] = {INFINITY, INFINITY, INFINITY};
+  double high[3] = {-INFINITY, -INFINITY, -INFINITY};
+  double largest_core = 0.0;
+  int kept = 0;
+  for (int c = first_child; c < first_child + children; ++c) {
+    if (sums.kept[c] == 0) {
+      continue;  // an empty child's box is inverted
+    }
+    for (int k = 0; k < 3; ++k) {
+      low[k] = fmin(low[k], sums.boxes[6 * c + k]);
+      high[k] = fmax(high[k], sums.boxes[6 * c + 3 + k]);
+    }
+    largest_core = fmax(largest_core, sums.cores[c]);
+    kept += sums.kept[c];
+  }
+  double centre[3];
+  for (int k = 0; k < 3; ++k) {
+    centre[k] = kept == 0 ? 0.0 : 0.5 * (low[k] + high[k]);
+  }
+  double moments[kMoments] = {};
+  for (int c = first_child; c < first_child + children; ++c) {
+    if (sums.kept[c] == 0) {
+      continue;
+    }
+    const double t[3] = {sums.centres[3 * c] - centre[0], sums.centres[3 * c + 1] - centre[1],
+                         sums.centres[3 * c + 2] - centre[2]};
+    add_translated_moments(moments, sums.moments + static_cast<std::size_t>(c) * kMoments, t);
+  }
+  for (int k = 0; k < kMoments; ++k) {
+    sums.moments[static_cast<std::size_t>(cell) * kMoments + k] = moments[k];
+  }
+  for (int k = 0; k < 3; ++k) {
+    sums.boxes[6 * cell + k] = low[k];
+    sums.boxes[6 * cell + 3 + k] = high[k];
+    sums.centres[3 * cell + k] = centre[k];
+  }
+  sums.cores[cell] = largest_core;
+  sums.kept[cell] = kept;
+}
+
+/// The extents of the cells of levels >= 1 (zero beforehand): one thread per
+/// sorted segment, the farthest of its endpoints from the centre of each cell
+/// that holds it. A warp is one leaf, so its lanes share every cell: the
+/// warp's maximum goes to one atomicMax.
+__global__ void __launch_bounds__(kBuildThreads)
+    cell_extents_kernel(const VortexSegment* __restrict__ sorted, int count, Vec3 origin,
+                        TreeShape shape, CellSums sums) {
+  const int j = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
+  if (j - static_cast<int>(threadIdx.x % 32) >= count) {
+    return;  // the whole warp
+  }
+  VortexSegment segment{};
+  if (j < count) {
+    segment = sorted[j];
+  }
+  const bool live = j < count && induces(segment);
+  long long span = kLeafSize;
+  for (int level = 1; level < shape.levels; ++level) {
+    span *= kBranching;
+    const int cell = shape.offset[level] + static_cast<int>(j / span);
+    const double* c = sums.centres + 3 * cell;
+    double extent_squared = 0.0;
+    if (live) {
+      const double a[3] = {segment.start.x - origin.x - c[0], segment.start.y - origin.y - c[1],
+                           segment.start.z - origin.z - c[2]};
+      const double b[3] = {segment.end.x - origin.x - c[0], segment.end.y - origin.y - c[1],
+                           segment.end.z - origin.z - c[2]};
+      extent_squared =
+          fmax(a[0] * a[0] + a[1] * a[1] + a[2] * a[2], b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+    }
+    extent_squared = warp_reduce<true>(extent_squared);
+    if (threadIdx.x % 32 == 0) {
+      atomicMax(sums.extents + cell,
+                static_cast<unsigned long long>(__double_as_longlong(extent_squared)));
+    }
+  }
+}
+
+/// One thread per cell: its range and children from its index (TreeShape),
+/// its acceptance distance, and its moments made traceless, in float.
+__global__ void finish_cells_kernel(int count, TreeShape shape, double opening_angle, CellSums sums,
+                                    TreeCell* __restrict__ cells, float* __restrict__ moments) {
+  const int cell_index = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
+  if (cell_index >= shape.cells) {
+    return;
+  }
   int level = 0;
   while (cell_index < shape.offset[level]) {
     ++level;  // levels are stored root first, so offsets fall with the level
@@ -218,91 +381,34 @@ __global__ void __launch_bounds__(kBuildThreads)
   for (int k = 0; k < level; ++k) {
     span *= kBranching;
   }
-  const int begin = static_cast<int>(min(static_cast<long long>(count), index * span));
-  const int end = static_cast<int>(min(static_cast<long long>(count), (index + 1) * span));
-
-  // Pass 1: the box of the endpoints, the largest core, the segments kept.
-  double3 low = make_double3(INFINITY, INFINITY, INFINITY);
-  double3 high = make_double3(-INFINITY, -INFINITY, -INFINITY);
-  double largest_core = 0.0;
-  double kept = 0.0;
-  for (int j = begin + static_cast<int>(threadIdx.x); j < end; j += kBuildThreads) {
-    const VortexSegment s = sorted[j];
-    if (induces(s)) {
-      include_point(low, high, s.start.x - origin.x, s.start.y - origin.y, s.start.z - origin.z);
-      include_point(low, high, s.end.x - origin.x, s.end.y - origin.y, s.end.z - origin.z);
-      largest_core = fmax(largest_core, fabs(s.core_radius));
-      kept += 1.0;
-    }
-  }
-  // Minima as maxima of the negatives.
-  const double low_x = -block_reduce<true>(-low.x, scratch);
-  const double low_y = -block_reduce<true>(-low.y, scratch);
-  const double low_z = -block_reduce<true>(-low.z, scratch);
-  const double high_x = block_reduce<true>(high.x, scratch);
-  const double high_y = block_reduce<true>(high.y, scratch);
-  const double high_z = block_reduce<true>(high.z, scratch);
-  largest_core = block_reduce<true>(largest_core, scratch);
-  kept = block_reduce<false>(kept, scratch);
-  if (threadIdx.x == 0) {
-    // An empty cell's box is inverted (infinite): give it a finite centre.
-    const bool none = kept == 0.0;
-    shared_centre[0] = none ? 0.0 : 0.5 * (low_x + high_x);
-    shared_centre[1] = none ? 0.0 : 0.5 * (low_y + high_y);
-    shared_centre[2] = none ? 0.0 : 0.5 * (low_z + high_z);
-    scratch[0] = kept;
-  }
-  __syncthreads();
-  const double centre[3] = {shared_centre[0], shared_centre[1], shared_centre[2]};
-  const bool empty = scratch[0] == 0.0;
-  __syncthreads();
-
-  // Pass 2: the farthest endpoint and the moments about the centre.
-  double extent_squared = 0.0;
-  double sums[kMoments] = {};
-  for (int j = begin + static_cast<int>(threadIdx.x); j < end && !empty; j += kBuildThreads) {
-    const VortexSegment s = sorted[j];
-    if (!induces(s)) {
-      continue;
-    }
-    const double a[3] = {s.start.x - origin.x - centre[0], s.start.y - origin.y - centre[1],
-                         s.start.z - origin.z - centre[2]};
-    const double b[3] = {s.end.x - origin.x - centre[0], s.end.y - origin.y - centre[1],
-                         s.end.z - origin.z - centre[2]};
-    extent_squared = fmax(extent_squared, fmax(a[0] * a[0] + a[1] * a[1] + a[2] * a[2],
-                                               b[0] * b[0] + b[1] * b[1] + b[2] * b[2]));
-    const double l[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double d[3] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
-    add_segment_moments(sums, l, d, s.circulation / (4.0 * pi));
-  }
-  extent_squared = block_reduce<true>(extent_squared, scratch);
-  for (int k = 0; k < kMoments; ++k) {
-    sums[k] = block_reduce<false>(sums[k], scratch);
-  }
-  if (threadIdx.x != 0) {
-    return;
-  }
   TreeCell cell;
-  cell.begin = begin;
-  cell.end = end;
+  cell.begin = static_cast<int>(min(static_cast<long long>(count), index * span));
+  cell.end = static_cast<int>(min(static_cast<long long>(count), (index + 1) * span));
   cell.first_child = level > 0 ? shape.offset[level - 1] + kBranching * index : 0;
   cell.child_count = level > 0 ? min(kBranching, shape.count[level - 1] - kBranching * index) : 0;
-  if (empty) {
+  const int kept = sums.kept[cell_index];
+  if (kept == 0) {
     // Nothing in it induces: no segments, no children, never expanded.
-    cell.end = begin;
+    cell.end = cell.begin;
     cell.child_count = 0;
   }
-  const double rho = sqrt(extent_squared) + largest_core;
+  const double rho = sqrt(__longlong_as_double(static_cast<long long>(sums.extents[cell_index]))) +
+                     sums.cores[cell_index];
   float acceptance = INFINITY;
-  if (!empty && kept >= kMinExpansionSegments && opening_angle > 0.0) {
+  if (kept >= kMinExpansionSegments && opening_angle > 0.0) {
     acceptance = static_cast<float>((rho / opening_angle) * (rho / opening_angle));
   }
+  const double* centre = sums.centres + 3 * cell_index;
   cell.centre = make_float4(static_cast<float>(centre[0]), static_cast<float>(centre[1]),
                             static_cast<float>(centre[2]), acceptance);
   cells[cell_index] = cell;
-  make_second_moment_traceless(sums);
+  double traceless[kMoments];
   for (int k = 0; k < kMoments; ++k) {
-    moments[static_cast<std::size_t>(cell_index) * kMoments + k] = static_cast<float>(sums[k]);
+    traceless[k] = sums.moments[static_cast<std::size_t>(cell_index) * kMoments + k];
+  }
+  make_second_moment_traceless(traceless);
+  for (int k = 0; k < kMoments; ++k) {
+    moments[static_cast<std::size_t>(cell_index) * kMoments + k] = static_cast<float>(traceless[k]);
   }
 }
 
@@ -319,22 +425,55 @@ __device__ __forceinline__ float warp_max(float value) {
   return value;
 }
 
-/// One warp per 32 sorted targets (see the top of the file). `work` gets the
-/// pairs summed directly ([0]) and the expansions taken ([1]), per target.
+/// Where the walks start: the cells of `level` in `chunks` runs of
+/// `chunk_cells` (the last may be shorter). One warp walks one run for one
+/// group of 32 targets, so a call of few targets still has enough warps; the
+/// chunks' partial sums are added by scatter_velocities_kernel.
+struct WalkSplit {
+  int level = 0;
+  int chunk_cells = 1;
+  int chunks = 1;
+};
+
+/// The split that gives about `warps_wanted` walk warps for `target_count`
+/// targets: the highest level with at least as many cells as the chunks
+/// wanted. A cell above it is never taken whole, which only makes the sum
+/// more exact. Its chunks hold at most kBranching cells: the level above has
+/// fewer cells than the chunks wanted.
+WalkSplit walk_split(const TreeShape& shape, int target_count, int warps_wanted) {
+  const int groups = (target_count + 31) / 32;
+  const int wanted = std::max(1, (warps_wanted + groups - 1) / groups);
+  WalkSplit split;
+  split.level = shape.levels - 1;
+  while (split.level > 0 && shape.count[split.level] < wanted) {
+    --split.level;
+  }
+  const int cells = shape.count[split.level];
+  const int runs = std::min(wanted, cells);
+  split.chunk_cells = (cells + runs - 1) / runs;
+  split.chunks = (cells + split.chunk_cells - 1) / split.chunk_cells;
+  return split;
+}
+
+/// One warp per 32 sorted targets and chunk of the split (see the top of the
+/// file), writing the chunk's sums to partials[chunk][3 i + component]. `work`
+/// gets the pairs summed directly ([0]) and the expansions taken ([1]).
 template <VortexCoreModel Core, int Order>
 __global__ void __launch_bounds__(kWalkWarps * 32)
-    walk_kernel(const float4* __restrict__ targets, int target_count,
-                const TreeCell* __restrict__ cells, const float* __restrict__ moments,
-                const float4* __restrict__ segment_starts,
+    walk_kernel(const float4* __restrict__ targets, int target_count, TreeShape shape,
+                WalkSplit split, const TreeCell* __restrict__ cells,
+                const float* __restrict__ moments, const float4* __restrict__ segment_starts,
                 const float4* __restrict__ segment_vectors, const float* __restrict__ segment_axes,
-                double* __restrict__ velocities, unsigned long long* __restrict__ work) {
+                double* __restrict__ partials, unsigned long long* __restrict__ work) {
   __shared__ int stacks[kWalkWarps][kStackSize];
   __shared__ float4 leaf_starts[kWalkWarps][kLeafSize];
   __shared__ float4 leaf_vectors[kWalkWarps][kLeafSize];
   __shared__ float leaf_axes[kWalkWarps][kLeafSize];
   const int warp = static_cast<int>(threadIdx.x) / 32;
   const int lane = static_cast<int>(threadIdx.x) % 32;
-  const int first = (static_cast<int>(blockIdx.x) * kWalkWarps + warp) * 32;
+  const long long walk = static_cast<long long>(blockIdx.x) * kWalkWarps + warp;
+  const int chunk = static_cast<int>(walk % split.chunks);
+  const int first = static_cast<int>(walk / split.chunks) * 32;
   if (first >= target_count) {
     return;  // the whole warp
   }
@@ -346,11 +485,15 @@ __global__ void __launch_bounds__(kWalkWarps * 32)
   const float3 high = make_float3(warp_max(p.x), warp_max(p.y), warp_max(p.z));
 
   int* const stack = stacks[warp];
+  const int run_begin = chunk * split.chunk_cells;
+  const int top_cells = min(split.chunk_cells, shape.count[split.level] - run_begin);
   if (lane == 0) {
-    stack[0] = 0;  // the root
+    for (int c = 0; c < top_cells; ++c) {
+      stack[c] = shape.offset[split.level] + run_begin + c;
+    }
   }
   __syncwarp();
-  int top = 1;
+  int top = top_cells;
   double sum_x = 0.0;
   double sum_y = 0.0;
   double sum_z = 0.0;
@@ -404,9 +547,10 @@ __global__ void __launch_bounds__(kWalkWarps * 32)
     }
   }
   if (i < target_count) {
-    velocities[3 * i + 0] = sum_x;
-    velocities[3 * i + 1] = sum_y;
-    velocities[3 * i + 2] = sum_z;
+    double* const partial = partials + chunk * (3 * static_cast<std::size_t>(target_count));
+    partial[3 * i + 0] = sum_x;
+    partial[3 * i + 1] = sum_y;
+    partial[3 * i + 2] = sum_z;
   }
   if (lane == 0) {
     const unsigned long long group = static_cast<unsigned long long>(min(32, target_count - first));
@@ -438,20 +582,33 @@ struct TreeBiotSavart::State {
   DeviceArray<float> axes;
   DeviceArray<TreeCell> cells;
   DeviceArray<float> moments;
-  DeviceArray<double> sorted_velocities;
+  // CellSums' arrays.
+  DeviceArray<double> cell_moments;
+  DeviceArray<double> cell_boxes;
+  DeviceArray<double> cell_centres;
+  DeviceArray<double> cell_cores;
+  DeviceArray<int> cell_kept;
+  DeviceArray<unsigned long long> cell_extents;
+  DeviceArray<double> partial_velocities;
   DeviceArray<double> velocities;
   DeviceArray<unsigned long long> work;
+  int walk_warps_wanted = 0;  // kWalkWarpsPerMultiprocessor on every multiprocessor
 
   /// Room for a call of these sizes, all reserved before the call's first
   /// launch: a buffer that grows is freed, and cudaFree waits for the device.
-  void reserve(std::size_t target_count, std::size_t segment_count, std::size_t cell_count);
+  void reserve(std::size_t target_count, std::size_t segment_count, std::size_t cell_count,
+               std::size_t chunks);
+  CellSums cell_sums() {
+    return {cell_moments.data(), cell_boxes.data(), cell_centres.data(),
+            cell_cores.data(),   cell_kept.data(),  cell_extents.data()};
+  }
   /// Sorts `count` keys (keys[0]) with their indices (order[0]); the sorted
   /// indices end in the returned buffer.
   int* sort_by_key(int count);
 };
 
 void TreeBiotSavart::State::reserve(std::size_t target_count, std::size_t segment_count,
-                                    std::size_t cell_count) {
+                                    std::size_t cell_count, std::size_t chunks) {
   const std::size_t largest = std::max(target_count, segment_count);
   targets.reserve(target_count);
   segments.reserve(segment_count);
@@ -475,7 +632,13 @@ void TreeBiotSavart::State::reserve(std::size_t target_count, std::size_t segmen
   axes.reserve(segment_count);
   cells.reserve(cell_count);
   moments.reserve(cell_count * kMoments);
-  sorted_velocities.reserve(3 * target_count);
+  cell_moments.reserve(cell_count * kMoments);
+  cell_boxes.reserve(cell_count * 6);
+  cell_centres.reserve(cell_count * 3);
+  cell_cores.reserve(cell_count);
+  cell_kept.reserve(cell_count);
+  cell_extents.reserve(cell_count);
+  partial_velocities.reserve(3 * target_count * chunks);
   velocities.reserve(3 * target_count);
   work.reserve(2);
 }
@@ -500,9 +663,13 @@ TreeBiotSavart::TreeBiotSavart(const TreeCodeOptions& options) {
   check_opening_angle_and_order(options);
   int device = 0;
   check(cudaGetDevice(&device), "cudaGetDevice");
+  int multiprocessors = 0;
+  check(cudaDeviceGetAttribute(&multiprocessors, cudaDevAttrMultiProcessorCount, device),
+        "cudaDeviceGetAttribute (multiprocessors)");
   state_ = std::make_unique<State>();
   state_->options = options;
   state_->device = device;
+  state_->walk_warps_wanted = kWalkWarpsPerMultiprocessor * multiprocessors;
 }
 
 TreeBiotSavart::~TreeBiotSavart() = default;
@@ -526,8 +693,10 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
   const LocalFrame frame = local_frame(targets, segments);
   // The cube about the frame's origin with half side its half-diagonal holds every point.
   const double half_side = frame.radius;
+  const WalkSplit split = walk_split(shape, target_count, s.walk_warps_wanted);
   check(cudaSetDevice(s.device), "cudaSetDevice");
-  s.reserve(targets.size(), segments.size(), static_cast<std::size_t>(shape.cells));
+  s.reserve(targets.size(), segments.size(), static_cast<std::size_t>(shape.cells),
+            static_cast<std::size_t>(split.chunks));
   const cudaStream_t stream = s.stream.get();
   constexpr int kThreads = 256;
 
@@ -560,12 +729,28 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
   });
   check(cudaGetLastError(), "prepare_segments_kernel launch");
 
-  // Cells.
+  // Cells: the leaves from their segments, each level above from its
+  // children, the extents from the segments again, then the cells' layout.
+  const CellSums sums = s.cell_sums();
+  check(cudaMemsetAsync(sums.extents, 0, shape.cells * sizeof(unsigned long long), stream),
+        "cudaMemset of the extents");
+  const int leaf_count = shape.count[0];
+  build_leaves_kernel<<<blocks_for(32LL * leaf_count, kBuildThreads), kBuildThreads, 0, stream>>>(
+      sorted, segment_count, frame.origin, leaf_count, shape.offset[0], sums);
+  check(cudaGetLastError(), "build_leaves_kernel launch");
+  for (int level = 1; level < shape.levels; ++level) {
+    build_level_kernel<<<blocks_for(shape.count[level], kThreads), kThreads, 0, stream>>>(
+        shape, level, sums);
+    check(cudaGetLastError(), "build_level_kernel launch");
+  }
+  cell_extents_kernel<<<blocks_for(32LL * leaf_count, kBuildThreads), kBuildThreads, 0, stream>>>(
+      sorted, segment_count, frame.origin, shape, sums);
+  check(cudaGetLastError(), "cell_extents_kernel launch");
   TreeCell* const cells = s.cells.data();
   float* const moments = s.moments.data();
-  build_cells_kernel<<<static_cast<unsigned>(shape.cells), kBuildThreads, 0, stream>>>(
-      sorted, segment_count, frame.origin, shape, s.options.opening_angle, cells, moments);
-  check(cudaGetLastError(), "build_cells_kernel launch");
+  finish_cells_kernel<<<blocks_for(shape.cells, kThreads), kThreads, 0, stream>>>(
+      segment_count, shape, s.options.opening_angle, sums, cells, moments);
+  check(cudaGetLastError(), "finish_cells_kernel launch");
 
   // Targets: keys, sort, gather (local float layout).
   target_keys_kernel<<<blocks_for(target_count, kThreads), kThreads, 0, stream>>>(
@@ -578,34 +763,35 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
   check(cudaGetLastError(), "gather_targets_kernel launch");
 
   // Walk, then the velocities back in the caller's order.
-  double* const sorted_velocities = s.sorted_velocities.data();
+  double* const partials = s.partial_velocities.data();
   double* const device_velocities = s.velocities.data();
   unsigned long long* const work = s.work.data();
   check(cudaMemsetAsync(work, 0, 2 * sizeof(unsigned long long), stream), "cudaMemset");
-  const unsigned walk_blocks = blocks_for(target_count, kWalkWarps * 32);
+  const unsigned walk_blocks =
+      blocks_for(static_cast<long long>((target_count + 31) / 32) * split.chunks, kWalkWarps);
   with_core_model(core, [&](auto model) {
     constexpr VortexCoreModel Core = decltype(model)::value;
     switch (s.options.expansion_order) {
       case 0:
         walk_kernel<Core, 0><<<walk_blocks, kWalkWarps * 32, 0, stream>>>(
-            sorted_targets, target_count, cells, moments, starts, vectors, axes, sorted_velocities,
-            work);
+            sorted_targets, target_count, shape, split, cells, moments, starts, vectors, axes,
+            partials, work);
         break;
       case 1:
         walk_kernel<Core, 1><<<walk_blocks, kWalkWarps * 32, 0, stream>>>(
-            sorted_targets, target_count, cells, moments, starts, vectors, axes, sorted_velocities,
-            work);
+            sorted_targets, target_count, shape, split, cells, moments, starts, vectors, axes,
+            partials, work);
         break;
       default:
         walk_kernel<Core, 2><<<walk_blocks, kWalkWarps * 32, 0, stream>>>(
-            sorted_targets, target_count, cells, moments, starts, vectors, axes, sorted_velocities,
-            work);
+            sorted_targets, target_count, shape, split, cells, moments, starts, vectors, axes,
+            partials, work);
         break;
     }
   });
   check(cudaGetLastError(), "walk_kernel launch");
   scatter_velocities_kernel<<<blocks_for(3LL * target_count, kThreads), kThreads, 0, stream>>>(
-      sorted_velocities, target_order, target_count, device_velocities);
+      partials, split.chunks, target_order, target_count, device_velocities);
   check(cudaGetLastError(), "scatter_velocities_kernel launch");
 
   unsigned long long host_work[2] = {0, 0};

@@ -7,11 +7,13 @@
 // The tree is built on the device for every call: the segments are sorted by
 // the Morton key of their midpoints, cut into leaves of 32 consecutive
 // segments (one per lane of a warp), and 8 consecutive cells of a level make
-// one cell of the next; each cell's centre, radius and second-order moments
-// are summed from its segments. The targets, sorted the same way, are walked
-// in groups of 32 (one warp): a cell is taken from its expansion when the
-// group's bounding box is far enough for every target in it, so one warp
-// takes one path through the tree without divergence.
+// one cell of the next; a leaf's centre and second-order moments are summed
+// from its segments, a cell's above from its children's (moved to its centre),
+// and every radius from the segments. The targets, sorted the same way, are
+// walked in groups of 32 (one warp): a cell is taken from its expansion when
+// the group's bounding box is far enough for every target in it, so one warp
+// takes one path through the tree without divergence. Calls of few targets
+// split the sources among several warps per group as well.
 #include <memory>
 #include <span>
 
