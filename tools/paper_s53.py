@@ -73,19 +73,42 @@ def steps_per_revolution(case):
     return round(360.0 / azimuth_step)
 
 
-def table(certification, optimised):
+def table(first, second, names=("certification", "optimised")):
+    """Markdown table of the levels of two runs (load()) per microphone."""
     keys = [("LAmax_dBA", "LAmax [dBA]"), ("SEL_dBA", "SEL [dBA]"),
             ("PNLTM_PNdB", "PNLTM [PNdB]"), ("EPNL_EPNdB", "EPNL [EPNdB]")]
-    print("| microphone | quantity | certification | optimised | optimised − certification |")
+    print(f"| microphone | quantity | {names[0]} | {names[1]} | {names[1]} − {names[0]} |")
     print("| --- | --- | --- | --- | --- |")
     for mic in MICS:
         for key, label in keys:
-            a = certification["mics"][mic]["levels"][key]
-            b = optimised["mics"][mic]["levels"][key]
+            a = first["mics"][mic]["levels"][key]
+            b = second["mics"][mic]["levels"][key]
             print(f"| {mic} | {label} | {a:.1f} | {b:.1f} | {b - a:+.1f} |")
     for mic in MICS:
-        levels = certification["mics"][mic]["levels"]
+        levels = first["mics"][mic]["levels"]
         print(f"limit at {mic}: {levels['limit_EPNdB']:.1f} EPNdB")
+
+
+def oaspl_figure(runs, path):
+    """OASPL-dBA against time at the three microphones, one line per
+    (run, label, line style) of `runs`, written to `path`."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8), sharey=True)
+    for axis, mic in zip(axes, MICS):
+        for run, label, style in runs:
+            t, level = zip(*run["mics"][mic]["history"])
+            axis.plot(t, level, style, label=label)
+        axis.set_title(mic)
+        axis.set_xlabel("time [s] (centre microphone overflown at 0 s)")
+        axis.grid(True, alpha=0.3)
+    axes[0].set_ylabel("OASPL-A [dBA], 0.5 s records")
+    axes[0].legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def ct_report(optimised):
@@ -108,19 +131,8 @@ def figures(certification, optimised, means, folder):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8), sharey=True)
-    for axis, mic in zip(axes, MICS):
-        for run, label, style in ((certification, "certification", "-"),
-                                  (optimised, "optimised", "--")):
-            t, level = zip(*run["mics"][mic]["history"])
-            axis.plot(t, level, style, label=label)
-        axis.set_title(mic)
-        axis.set_xlabel("time [s] (centre microphone overflown at 0 s)")
-        axis.grid(True, alpha=0.3)
-    axes[0].set_ylabel("OASPL-A [dBA], 0.5 s records")
-    axes[0].legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "paper-s53-oaspl-dba.png"), dpi=110)
+    oaspl_figure(((certification, "certification", "-"), (optimised, "optimised", "--")),
+                 os.path.join(folder, "paper-s53-oaspl-dba.png"))
 
     fig, axis = plt.subplots(figsize=(6, 3.6))
     start = optimised["case"]["time"]["start"]
