@@ -76,9 +76,10 @@ RN_HOST_DEVICE inline void add_segment_moments(Real* m, const Real (&l)[3], cons
   }
 }
 
-/// Adds the raw moments `child` of a group about its centre, moved to a
-/// centre `t` behind it (t = child centre - new centre), to `m`. Exact, since
-/// the moments are polynomial in d: with d' = d + t,
+/// Adds the raw moments `child` of a group about its centre, moved to a new
+/// centre, to `m`; t = child centre - new centre. Exact algebra (equal to the
+/// moments taken about the new centre up to round-off), since the moments are
+/// polynomial in d: with d' = d + t,
 ///   A' = A,  M'_ab = M_ab + A_a t_b,
 ///   Q'_abe = Q_abe + M_ab t_e + M_ae t_b + A_a t_b t_e
 /// (the l l / 12 part moves with Q). Both Q raw: the trace is removed once,

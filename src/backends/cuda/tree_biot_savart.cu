@@ -14,9 +14,16 @@
 //     order keeps a range compact, but unlike an octree's cells ranges may
 //     straddle octant boundaries; that costs work (larger radii), not
 //     accuracy, since each cell's radius is measured from its own segments.
-//     One block per cell sums, in double, the box of its endpoints, the
-//     centre (the box's middle, as on the cpu), the radius rho (farthest
-//     endpoint plus the largest core) and the moments about the centre.
+//     Each cell gets, in double, the box of its endpoints, the centre (the
+//     box's middle, as on the cpu), the radius rho (farthest endpoint plus
+//     the largest core) and the moments about the centre: a leaf from its
+//     segments (one warp, a lane per segment); a cell above from its
+//     children (boxes joined, moments moved to its centre: exact algebra,
+//     equal up to round-off); the farthest endpoint of every cell from the
+//     segments again, one thread per segment and an integer maximum per
+//     cell. So no step is a serial loop over many segments (one block per
+//     cell summing its segments took 8 ms of a 1e6-segment call on an H100,
+//     most of it in the few large cells).
 // Walk: one warp per 32 consecutive sorted targets. A cell is taken from its
 // expansion when the distance from the group's bounding box to its centre
 // exceeds rho / theta (so it does for every target in the group: the cpu
@@ -33,8 +40,10 @@
 // Accuracy: the group test accepts a cell only where the cpu per-target test
 // would, so the truncation error is bounded as the cpu tree code's at the same
 // theta (docs/performance.md measures both); float adds some 1e-6 relative.
-// Deterministic: no atomics on the velocities or the moments (the work
-// counters and the extents, a maximum, use integer atomics).
+// Deterministic on a given GPU: no atomics on the velocities or the moments
+// (the work counters and the extents, a maximum, use integer atomics). The
+// source split depends on the multiprocessor count, so another GPU may sum in
+// another order and accept other cells (within the same error bound).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -437,7 +446,7 @@ struct WalkSplit {
 
 /// The split that gives about `warps_wanted` walk warps for `target_count`
 /// targets: the highest level with at least as many cells as the chunks
-/// wanted. A cell above it is never taken whole, which only makes the sum
+/// wanted (else the leaves). A cell above it is never taken whole, which only makes the sum
 /// more exact. Its chunks hold at most kBranching cells: the level above has
 /// fewer cells than the chunks wanted.
 WalkSplit walk_split(const TreeShape& shape, int target_count, int warps_wanted) {
