@@ -15,7 +15,7 @@ struct RotorLoads {
 RotorLoads rotor_loads(const RotorDefinition& rotor, const Vec3& air_velocity_body,
                        const Vec3& center_of_gravity_body, double density, double collective,
                        double cyclic_cosine, double cyclic_sine, const RotorModelSettings& settings,
-                       RotorState& state) {
+                       double thrust_correction, RotorState& state) {
   const Rotation body_to_hub = rotor.hub_to_body.inverse();
   RotorOperatingPoint point;
   point.air_velocity_hub = body_to_hub.apply(air_velocity_body);
@@ -26,7 +26,8 @@ RotorLoads rotor_loads(const RotorDefinition& rotor, const Vec3& air_velocity_bo
   RotorLoads loads;
   loads.solution = solve_rotor(rotor, point, settings, state);
   state = loads.solution.state;
-  loads.force_body = rotor.hub_to_body.apply(loads.solution.force_hub);
+  loads.force_body =
+      rotor.hub_to_body.apply(loads.solution.force_hub + Vec3{0.0, 0.0, thrust_correction});
   loads.moment_about_cg_body =
       rotor.hub_to_body.apply(loads.solution.moment_hub) +
       cross(rotor.hub_position_body - center_of_gravity_body, loads.force_body);
@@ -38,7 +39,8 @@ RotorLoads rotor_loads(const RotorDefinition& rotor, const Vec3& air_velocity_bo
 HelicopterLoads evaluate_helicopter_loads(const HelicopterDefinition& helicopter,
                                           const FlightCondition& condition,
                                           const TrimVariables& variables,
-                                          const RotorModelSettings& settings, RotorStates& states) {
+                                          const RotorModelSettings& settings, RotorStates& states,
+                                          const ThrustCorrections& corrections) {
   HelicopterLoads loads;
   loads.body_to_heading = Rotation::about_y(variables.pitch) * Rotation::about_x(variables.roll);
   const Rotation heading_to_body = loads.body_to_heading.inverse();
@@ -53,9 +55,11 @@ HelicopterLoads evaluate_helicopter_loads(const HelicopterDefinition& helicopter
 
   const RotorLoads main =
       rotor_loads(helicopter.main_rotor, air_velocity_body, cg, rho, variables.main_collective,
-                  variables.main_cyclic_cosine, variables.main_cyclic_sine, settings, states.main);
-  const RotorLoads tail = rotor_loads(helicopter.tail_rotor, air_velocity_body, cg, rho,
-                                      variables.tail_collective, 0.0, 0.0, settings, states.tail);
+                  variables.main_cyclic_cosine, variables.main_cyclic_sine, settings,
+                  corrections.main, states.main);
+  const RotorLoads tail =
+      rotor_loads(helicopter.tail_rotor, air_velocity_body, cg, rho, variables.tail_collective, 0.0,
+                  0.0, settings, corrections.tail, states.tail);
   loads.main_rotor = main.solution;
   loads.tail_rotor = tail.solution;
   loads.main_rotor_force_body = main.force_body;

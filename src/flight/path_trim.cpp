@@ -14,9 +14,15 @@ FlightCondition condition_at(const FlightPathPoint& point) {
 }  // namespace
 
 PathTrim trim_path(const HelicopterDefinition& helicopter,
-                   const std::vector<FlightPathPoint>& points, const TrimSettings& settings) {
+                   const std::vector<FlightPathPoint>& points, const TrimSettings& settings,
+                   std::span<const ThrustCorrections> corrections) {
   if (points.empty()) {
     throw std::invalid_argument("trim_path: the flight path has no points");
+  }
+  if (!corrections.empty() && corrections.size() != points.size()) {
+    throw std::invalid_argument("trim_path: " + std::to_string(corrections.size()) +
+                                " thrust corrections for " + std::to_string(points.size()) +
+                                " points");
   }
   for (std::size_t i = 1; i < points.size(); ++i) {
     if (!(points[i].time > points[i - 1].time)) {
@@ -29,12 +35,15 @@ PathTrim trim_path(const HelicopterDefinition& helicopter,
   path.trims.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const FlightCondition condition = condition_at(points[i]);
+    const ThrustCorrections correction = corrections.empty() ? ThrustCorrections{} : corrections[i];
     TrimResult result =
         trim(helicopter, condition, settings,
              i == 0 || !path.trims.back().converged ? std::nullopt
-                                                    : std::optional<TrimResult>(path.trims.back()));
+                                                    : std::optional<TrimResult>(path.trims.back()),
+             correction);
     if (!result.converged && i > 0) {
-      result = trim(helicopter, condition, settings);  // retry from the hover-like guess
+      // Retry from the hover-like guess.
+      result = trim(helicopter, condition, settings, std::nullopt, correction);
     }
     for (LimitViolation& violation : check_limits(helicopter, result, points[i].time, i)) {
       path.flyability.violations.push_back(std::move(violation));

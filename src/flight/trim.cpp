@@ -48,7 +48,8 @@ TrimVariables first_guess(const HelicopterDefinition& helicopter, double density
 }  // namespace
 
 TrimResult trim(const HelicopterDefinition& helicopter, const FlightCondition& condition,
-                const TrimSettings& settings, const std::optional<TrimResult>& start) {
+                const TrimSettings& settings, const std::optional<TrimResult>& start,
+                const ThrustCorrections& corrections) {
   helicopter.validate();
   TrimResult result;
   result.condition = condition;
@@ -58,8 +59,8 @@ TrimResult trim(const HelicopterDefinition& helicopter, const FlightCondition& c
   const double moment_scale = helicopter.weight() * helicopter.main_rotor.radius;
   // Residuals relative to their tolerances, so that one Newton tolerance (1) applies.
   const auto residual = [&](const Eigen::VectorXd& x) {
-    const HelicopterLoads loads =
-        evaluate_helicopter_loads(helicopter, condition, to_variables(x), settings.rotor, states);
+    const HelicopterLoads loads = evaluate_helicopter_loads(helicopter, condition, to_variables(x),
+                                                            settings.rotor, states, corrections);
     Eigen::VectorXd r(6);
     r << loads.force_body.x, loads.force_body.y, loads.force_body.z, loads.moment_body.x,
         loads.moment_body.y, loads.moment_body.z;
@@ -75,8 +76,9 @@ TrimResult trim(const HelicopterDefinition& helicopter, const FlightCondition& c
   const detail::NewtonResult newton = detail::solve_newton(residual, to_vector(initial), options);
 
   result.variables = to_variables(newton.x);
-  result.loads =
-      evaluate_helicopter_loads(helicopter, condition, result.variables, settings.rotor, states);
+  result.loads = evaluate_helicopter_loads(helicopter, condition, result.variables, settings.rotor,
+                                           states, corrections);
+  result.thrust_corrections = corrections;
   result.rotor_states = states;
   const Vec3& f = result.loads.force_body;
   const Vec3& m = result.loads.moment_body;

@@ -63,7 +63,8 @@ std::optional<HelicopterSettings> read_helicopter(const TableReader& root,
                                                "main_longitudinal_cyclic_limits",
                                                "tail_collective_limits",
                                                "trim_interval",
-                                               "inflow"});
+                                               "inflow",
+                                               "free_wake_trim_iterations"});
   if (!table) {
     return std::nullopt;
   }
@@ -126,6 +127,7 @@ std::optional<HelicopterSettings> read_helicopter(const TableReader& root,
                                         {{"uniform", flight::InflowModel::uniform},
                                          {"pitt-peters", flight::InflowModel::pitt_peters}})
           .value_or(flight::InflowModel::uniform);
+  settings.free_wake_trim_iterations = table->integer("free_wake_trim_iterations", 0).value_or(0);
   return settings;
 }
 

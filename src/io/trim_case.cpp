@@ -123,17 +123,29 @@ std::vector<flight::FlightPathPoint> trim_points(const CaseDefinition& definitio
   return points;
 }
 
-flight::PathTrim trim_case(CaseDefinition& definition) {
-  const HelicopterSettings& settings = definition.helicopter.value();
+flight::PathTrim trim_flight_path(const CaseDefinition& definition,
+                                  std::span<const flight::ThrustCorrections> corrections) {
   const flight::HelicopterDefinition helicopter = trim_helicopter(definition);
   flight::TrimSettings trim_settings;
-  trim_settings.rotor = settings.rotor_model;
-  flight::PathTrim trim = flight::trim_path(helicopter, trim_points(definition), trim_settings);
+  trim_settings.rotor = definition.helicopter.value().rotor_model;
+  flight::PathTrim trim =
+      flight::trim_path(helicopter, trim_points(definition), trim_settings, corrections);
   if (!trim.flyability.flyable()) {
     throw InputError(
         {definition.source_file.string(), 0, 0}, "flight_path",
         "a path this helicopter can fly; the trim finds:\n" + trim.flyability.summary());
   }
+  return trim;
+}
+
+flight::PathTrim trim_case(CaseDefinition& definition) {
+  flight::PathTrim trim = trim_flight_path(definition);
+  apply_trim(definition, trim);
+  return trim;
+}
+
+void apply_trim(CaseDefinition& definition, const flight::PathTrim& trim) {
+  const HelicopterSettings& settings = definition.helicopter.value();
   const flight::TrimHistories histories = flight::trim_histories(trim);
   for (RotorPlacement& rotor : definition.rotors) {
     const bool main = rotor.name == settings.main_rotor;
@@ -152,7 +164,6 @@ flight::PathTrim trim_case(CaseDefinition& definition) {
   motion.pitch = histories.fuselage_pitch;
   motion.roll = histories.fuselage_roll;
   definition.motion = motion;
-  return trim;
 }
 
 void write_trim_csv(const std::filesystem::path& path, const flight::PathTrim& trim) {
@@ -173,18 +184,24 @@ void write_trim_csv(const std::filesystem::path& path, const flight::PathTrim& t
                  {"engine_power", "kW"},
                  {"force_residual", "m g"},
                  {"moment_residual", "m g R"},
-                 {"iterations", "-"}},
+                 {"iterations", "-"},
+                 {"main_thrust_fast_model", "N"},
+                 {"main_thrust_correction", "N"},
+                 {"tail_thrust_correction", "N"}},
                 std::vector<std::string>{
                     "quasi-steady trims along the flight path (flight/trim.hpp), interpolated "
                     "linearly in time for the run",
                     "controls: blade pitch at 0.75 R; attitude relative to the level track "
-                    "frame (pitch nose up, roll about body x aft)"});
+                    "frame (pitch nose up, roll about body x aft)",
+                    "thrust corrections: the free wake's revolution-mean thrust less the fast "
+                    "model's, added in the trim's balance (io/free_wake_trim.hpp; 0 without "
+                    "free_wake_trim_iterations)"});
   for (std::size_t k = 0; k < trim.points.size(); ++k) {
     const flight::FlightPathPoint& point = trim.points[k];
     const flight::TrimResult& result = trim.trims[k];
     const flight::TrimVariables& v = result.variables;
     const auto& flap = result.loads.main_rotor.state;
-    const std::array<double, 17> row{point.time,
+    const std::array<double, 20> row{point.time,
                                      point.speed,
                                      radians_to_degrees(point.flight_path_angle),
                                      point.acceleration,
@@ -200,7 +217,10 @@ void write_trim_csv(const std::filesystem::path& path, const flight::PathTrim& t
                                      1e-3 * result.loads.engine_power,
                                      result.force_residual,
                                      result.moment_residual,
-                                     static_cast<double>(result.iterations)};
+                                     static_cast<double>(result.iterations),
+                                     result.loads.main_rotor.thrust,
+                                     result.thrust_corrections.main,
+                                     result.thrust_corrections.tail};
     csv.write_row(row);
   }
   csv.close();

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "io/observer_metrics_stage.hpp"
+#include "io/rotor_hub_loads.hpp"
 #include "io/run_report.hpp"
 #include "io/strip_loads_csv.hpp"
 #include "io/tip_vortex_csv.hpp"
@@ -23,6 +24,7 @@
 #include "rotornoise/core/progress_line.hpp"
 #include "rotornoise/core/version.hpp"
 #include "rotornoise/io/csv_writer.hpp"
+#include "rotornoise/io/free_wake_trim.hpp"
 #include "rotornoise/io/output_directory.hpp"
 #include "rotornoise/io/rotor_noise_sources.hpp"
 #include "rotornoise/io/rotor_surface_thickness.hpp"
@@ -154,9 +156,7 @@ class RotorLoadsWriter {
   RotorLoadsWriter(const std::filesystem::path& path, const CaseDefinition& definition,
                    std::size_t rotor_index, std::size_t first_surface)
       : rotor_(definition.rotors[rotor_index]),
-        first_surface_(first_surface),
-        hub_(definition.motion,
-             std::make_shared<const kinematics::RotorMotionDefinition>(rotor_.motion), 0),
+        hub_loads_(definition, rotor_index, first_surface),
         density_(definition.fluid.density),
         csv_(path,
              {{"time", "s"},
@@ -182,20 +182,7 @@ class RotorLoadsWriter {
 
   void write(const aero::UvlmSolver& solver) {
     const double time = solver.time();
-    const kinematics::BodyState hub = hub_.hub_state(time);
-    Vec3 force;
-    Vec3 moment;
-    for (int blade = 0; blade < rotor_.motion.blade_count; ++blade) {
-      const aero::SurfaceLoads& loads =
-          solver.loads().surfaces[first_surface_ + static_cast<std::size_t>(blade)];
-      for (const aero::StripLoad& strip : loads.strips) {
-        force += strip.force;
-        moment += cross(strip.quarter_chord_point - hub.origin_inertial, strip.force);
-      }
-    }
-    const Rotation inertial_to_hub = hub.body_to_inertial.inverse();
-    const Vec3 force_hub = inertial_to_hub.apply(force);
-    const Vec3 moment_hub = inertial_to_hub.apply(moment);
+    const auto [force_hub, moment_hub] = hub_loads_.at(solver);
     const double side = kinematics::blade_side(rotor_.motion.direction);
     const double omega = rotor_.motion.angular_speed.value(time);
     const double radius = rotor_.blade.radius;
@@ -237,8 +224,7 @@ class RotorLoadsWriter {
 
  private:
   const RotorPlacement& rotor_;
-  std::size_t first_surface_;
-  kinematics::RotorBladeKinematics hub_;  // blade 0's kinematics, for its hub frame
+  RotorHubLoads hub_loads_;
   double density_;
   CsvWriter csv_;
   RotorThrustHistory thrust_history_;
@@ -273,6 +259,7 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
       options.gpus ? backends::make_multi_gpu_backend(*options.gpus)
                    : backends::make_backend(backend_kind),
       case_definition.biot_savart);
+  check_free_wake_trim(case_definition);
   // Refuse an existing output folder before any work is done.
   OutputDirectory output(options.output_directory, options.force);
   const std::filesystem::path& staging = output.staging_path();
@@ -283,8 +270,18 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
     definition.linear_solve.method = aero::LinearSolveMethod::backend_lu;
   }
   std::optional<flight::PathTrim> trim;
+  std::vector<FreeWakeTrimPass> free_wake_trim_passes;
   if (definition.helicopter) {
+    const CaseDefinition untrimmed = definition;
     trim = trim_case(definition);
+    if (const int passes = definition.helicopter->free_wake_trim_iterations; passes > 0) {
+      FreeWakeTrim refined = refine_trim_with_free_wake(
+          untrimmed, *trim, *backend, passes, options.show_progress ? &std::cout : nullptr);
+      trim = std::move(refined.trim);
+      free_wake_trim_passes = std::move(refined.passes);
+      definition = untrimmed;
+      apply_trim(definition, *trim);
+    }
     write_trim_csv(staging / "trim.csv", *trim);
     // Observers carried with the aircraft follow the trimmed attitude too.
     for (acoustics::Observer& observer : definition.acoustics.observers) {
@@ -530,6 +527,19 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
       json.set(key + "." + std::string(stage), static_cast<long>(interactions));
     }
   };
+  if (!free_wake_trim_passes.empty()) {
+    // The free-wake refinement of the trims (free_wake_trim.hpp): per pass,
+    // how far the free wake's thrust was from the one its trims balanced.
+    std::vector<double> mismatch;
+    std::vector<double> seconds;
+    for (const FreeWakeTrimPass& pass : free_wake_trim_passes) {
+      mismatch.push_back(pass.largest_thrust_mismatch);
+      seconds.push_back(pass.wall_time_s);
+    }
+    json.set("trim.free_wake.passes", static_cast<long>(free_wake_trim_passes.size()));
+    json.set_array("trim.free_wake.largest_thrust_mismatch_of_weight", mismatch);
+    json.set_array("trim.free_wake.pass_wall_time_s", seconds);
+  }
   set_work("run.biot_savart.interactions", solver.biot_savart_work());
   set_work("run.biot_savart.last_step_interactions", solver.last_step_biot_savart_work());
   json.set("reference.area_m2", reference.area);

@@ -47,14 +47,21 @@ TEST(CaseFileHelicopter, IcaoApproachPassesOverheadAtTheGivenTime) {
 
 TEST(CaseFileHelicopter, ReadsTheTrimSettingsAndTheRotorsThatOnlyEnterTheTrim) {
   const io::CaseDefinition definition =
-      io::parse_case(kHead + kPath + kHelicopter + "trim_interval = 0.5\n" + rotor("main", "") +
+      io::parse_case(kHead + kPath + kHelicopter + "trim_interval = 0.5\n" +
+                         "free_wake_trim_iterations = 3\n" + rotor("main", "") +
                          rotor("tail", "aerodynamics = false\n"),
                      "h.toml");
   ASSERT_TRUE(definition.helicopter.has_value());
   EXPECT_EQ(definition.helicopter->tail_rotor, "tail");
   EXPECT_EQ(definition.helicopter->parameters.mass, 2000.0);
   EXPECT_EQ(definition.helicopter->trim_interval, 0.5);
+  EXPECT_EQ(definition.helicopter->free_wake_trim_iterations, 3);
   EXPECT_FALSE(definition.rotors[1].aerodynamics);
+  // Without the key: the fast model's trims alone.
+  EXPECT_EQ(io::parse_case(kHead + kPath + kHelicopter + rotor("main", "") + rotor("tail", ""),
+                           "h.toml")
+                .helicopter->free_wake_trim_iterations,
+            0);
 }
 
 TEST(CaseFileHelicopter, ErrorsNameTheKey) {
@@ -65,6 +72,10 @@ TEST(CaseFileHelicopter, ErrorsNameTheKey) {
             "helicopter.tail_rotor");
   EXPECT_EQ(parse_error(kHead + kHelicopter + rotor("main", "") + rotor("tail", "")).key(),
             "helicopter");  // no [flight_path]
+  EXPECT_EQ(parse_error(kHead + kPath + kHelicopter + "free_wake_trim_iterations = -1\n" +
+                        rotor("main", "") + rotor("tail", ""))
+                .key(),
+            "helicopter.free_wake_trim_iterations");
   EXPECT_EQ(parse_error(kHead + kPath + rotor("main", "") + rotor("tail", "aerodynamics = false\n"))
                 .key(),
             "rotor");

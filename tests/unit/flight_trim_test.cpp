@@ -131,3 +131,32 @@ TEST(FlightTrim, PittPetersInflowTrimsToo) {
   EXPECT_NEAR(hover.loads.engine_power, uniform_hover.loads.engine_power,
               0.01 * uniform_hover.loads.engine_power);
 }
+
+TEST(FlightTrim, ThrustCorrectionsTakeTheirShareOfTheBalance) {
+  // A thrust correction is a force along the hub z axis that the trim
+  // balances with the fast model's rotor: +10 % of the weight on the main
+  // rotor in hover must leave the fast model's thrust about 10 % lower, and
+  // the balance, correction included, converged. In hover the shaft is
+  // nearly vertical and the tail rotor's thrust is horizontal, so the fast
+  // thrust falls by the correction to within the shaft's tilt and the
+  // changed torque's share: 1 % of the weight here.
+  const HelicopterDefinition helicopter = example_helicopter();
+  const TrimResult plain = trim(helicopter, {0.0, 0.0, 0.0});
+  const ThrustCorrections corrections{0.1 * helicopter.weight(), 0.0};
+  const TrimResult corrected = trim(helicopter, {0.0, 0.0, 0.0}, {}, std::nullopt, corrections);
+  ASSERT_TRUE(corrected.converged);
+  EXPECT_LT(corrected.force_residual, kTolerance);
+  EXPECT_LT(corrected.moment_residual, kTolerance);
+  EXPECT_EQ(corrected.thrust_corrections.main, corrections.main);
+  EXPECT_NEAR(plain.loads.main_rotor.thrust - corrected.loads.main_rotor.thrust, corrections.main,
+              0.01 * helicopter.weight());
+  EXPECT_LT(corrected.variables.main_collective, plain.variables.main_collective);
+  // The balance includes the correction: re-evaluated with it, it holds; without, it does not.
+  RotorStates cold;
+  const HelicopterLoads with = evaluate_helicopter_loads(
+      helicopter, {0.0, 0.0, 0.0}, corrected.variables, {}, cold, corrections);
+  EXPECT_LT(norm(with.force_body) / helicopter.weight(), 2.0 * kTolerance);
+  const HelicopterLoads without =
+      evaluate_helicopter_loads(helicopter, {0.0, 0.0, 0.0}, corrected.variables, {}, cold);
+  EXPECT_NEAR(norm(without.force_body), corrections.main, 1e-6 * helicopter.weight());
+}

@@ -14,6 +14,7 @@
 #include "rotornoise/flight/flight_condition.hpp"
 #include "rotornoise/flight/helicopter_definition.hpp"
 #include "rotornoise/flight/rotor_model.hpp"
+#include "rotornoise/flight/thrust_corrections.hpp"
 
 namespace rotornoise::flight {
 
@@ -31,15 +32,15 @@ struct TrimVariables {
 };
 
 struct HelicopterLoads {
-  Vec3 force_body;   ///< sum of forces incl. -m a, N
-  Vec3 moment_body;  ///< sum of moments about the cg, N m
-  Vec3 main_rotor_force_body;
-  Vec3 tail_rotor_force_body;
+  Vec3 force_body;             ///< sum of forces incl. -m a, N
+  Vec3 moment_body;            ///< sum of moments about the cg, N m
+  Vec3 main_rotor_force_body;  ///< with the thrust correction
+  Vec3 tail_rotor_force_body;  ///< with the thrust correction
   Vec3 fuselage_drag_body;
   Vec3 weight_body;
   Vec3 inertial_force_body;  ///< -m a
   Rotation body_to_heading;
-  RotorSolution main_rotor;
+  RotorSolution main_rotor;  ///< the fast model's, without the thrust correction
   RotorSolution tail_rotor;
   double rotor_power = 0.0;   ///< main + tail shaft power, W
   double engine_power = 0.0;  ///< rotor_power / transmission efficiency, W
@@ -53,10 +54,12 @@ struct RotorStates {
 
 /// Rotor air velocities follow from the flight condition and attitude (no
 /// angular rates). `states` is the initial guess for the rotor solutions
-/// and receives the converged ones.
+/// and receives the converged ones. `corrections` are added to the rotors'
+/// thrust (along each hub z axis) in the forces and moments.
 HelicopterLoads evaluate_helicopter_loads(const HelicopterDefinition& helicopter,
                                           const FlightCondition& condition,
                                           const TrimVariables& variables,
-                                          const RotorModelSettings& settings, RotorStates& states);
+                                          const RotorModelSettings& settings, RotorStates& states,
+                                          const ThrustCorrections& corrections = {});
 
 }  // namespace rotornoise::flight

@@ -4,9 +4,11 @@
 /// the trims are interpolated linearly in time between points, as the paper
 /// does for its low-noise approach (§5.3: steady trims interpolated into the
 /// unsteady trim data of Figure 17).
+#include <span>
 #include <vector>
 
 #include "rotornoise/flight/flyability.hpp"
+#include "rotornoise/flight/thrust_corrections.hpp"
 #include "rotornoise/kinematics/rotor_kinematics.hpp"
 #include "rotornoise/kinematics/time_history.hpp"
 
@@ -26,10 +28,13 @@ struct PathTrim {
   FlyabilityReport flyability;    ///< every violation at every point
 };
 
-/// Trims every point (each from its predecessor's trim) and checks limits.
-/// Does not throw for an unflyable path: see `flyability`.
+/// Trims every point (each from its predecessor's trim) and checks limits,
+/// with the rotors' thrust at point i corrected by `corrections[i]` (empty:
+/// none; otherwise one per point). Does not throw for an unflyable path: see
+/// `flyability`.
 PathTrim trim_path(const HelicopterDefinition& helicopter,
-                   const std::vector<FlightPathPoint>& points, const TrimSettings& settings = {});
+                   const std::vector<FlightPathPoint>& points, const TrimSettings& settings = {},
+                   std::span<const ThrustCorrections> corrections = {});
 
 /// trim_path, then require_flyable: throws UnflyablePathError naming the
 /// time, quantity, value and limit of every violation.

@@ -31,11 +31,14 @@ struct TrimResult {
   double moment_residual = 0.0;      ///< max |M_i| / (m g R)
   int iterations = 0;
   bool converged = false;
+  ThrustCorrections thrust_corrections;  ///< the free-wake corrections balanced
 };
 
-/// Trims from a hover-like first guess, or from `start` (a neighbouring trim).
+/// Trims from a hover-like first guess, or from `start` (a neighbouring
+/// trim), with the rotors' thrust corrected by `corrections`.
 TrimResult trim(const HelicopterDefinition& helicopter, const FlightCondition& condition,
                 const TrimSettings& settings = {},
-                const std::optional<TrimResult>& start = std::nullopt);
+                const std::optional<TrimResult>& start = std::nullopt,
+                const ThrustCorrections& corrections = {});
 
 }  // namespace rotornoise::flight

@@ -121,6 +121,8 @@ struct HelicopterSettings {
   double tail_lock_number = 3.0;
   double trim_interval = 1.0;  ///< s between trimmed points along the path
   flight::RotorModelSettings rotor_model;
+  /// Passes of the free-wake refinement of the trims (io/free_wake_trim.hpp); 0: none.
+  int free_wake_trim_iterations = 0;
 };
 
 struct CaseDefinition {
