@@ -89,8 +89,14 @@ std::vector<LimitViolation> check_limits(const HelicopterDefinition& helicopter,
   check_range(out, FlightLimit::tail_collective, "tail-rotor collective", v.tail_collective,
               limits.tail_collective, time, point_index);
   if (helicopter.max_blade_loading > 0.0) {
+    // The thrust the rotor carries: the fast model's with the free-wake
+    // correction (thrust_corrections.hpp) it was trimmed with.
+    const RotorDefinition& rotor = helicopter.main_rotor;
+    const double carried = trim.loads.main_rotor.thrust + trim.thrust_corrections.main;
+    const double tip_speed = rotor.tip_speed();
     const double loading =
-        trim.loads.main_rotor.thrust_coefficient / helicopter.main_rotor.solidity();
+        carried / (trim.condition.air_density * rotor.disk_area() * tip_speed * tip_speed) /
+        rotor.solidity();
     if (loading > helicopter.max_blade_loading) {
       out.push_back({FlightLimit::blade_loading, "main-rotor blade loading", "", loading,
                      helicopter.max_blade_loading, loading - helicopter.max_blade_loading, time,

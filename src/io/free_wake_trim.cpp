@@ -25,15 +25,18 @@ struct ThrustRecord {
   std::vector<double> time;
   std::vector<double> thrust;
 
-  /// Mean over the revolution centred on `time`, moved inside [from, to].
-  double revolution_mean(double centre, double from, double to) const {
+  /// Mean over the revolution centred on `time`, moved inside [from, to]
+  /// (to: the last step's time; check_free_wake_trim makes the revolution
+  /// hold at least 4 steps and end - from at least a revolution).
+  double revolution_mean(double centre, double from, double to, double time_step) const {
     const double begin = std::clamp(centre - 0.5 * revolution, from, to - revolution);
     const double end = begin + revolution;
     double sum = 0.0;
     int count = 0;
     for (std::size_t k = 0; k < time.size(); ++k) {
-      // Half-open, so that a revolution of whole steps counts each azimuth once.
-      if (time[k] > begin && time[k] <= end) {
+      // Half-open, so that a revolution of whole steps counts each azimuth
+      // once; the half step keeps a step time that rounds onto `begin` out.
+      if (time[k] > begin + 0.5 * time_step && time[k] <= end + 0.5 * time_step) {
         sum += thrust[k];
         ++count;
       }
@@ -83,10 +86,6 @@ const ThrustRecord* record_named(const std::vector<ThrustRecord>& records,
   return nullptr;  // the rotor only enters the trim
 }
 
-}  // namespace
-
-namespace {
-
 /// The longest revolution of the rotors with aerodynamics, at the start.
 double longest_revolution(const CaseDefinition& definition) {
   double longest = 0.0;
@@ -99,10 +98,20 @@ double longest_revolution(const CaseDefinition& definition) {
   return longest;
 }
 
-/// When the free wake's thrust can be read: after the wake cut-off.
+/// When the free wake's thrust can be read: once every rotor's wake is cut,
+/// at the age the solver cuts it (make_uvlm_problem: the smaller of [wake]
+/// cutoff_age and cutoff_revolutions revolutions at t = 0). Infinite for a
+/// wake that is never cut.
 double settled_time(const CaseDefinition& definition) {
-  return definition.time.start_time +
-         definition.wake.cutoff_revolutions * longest_revolution(definition);
+  double age = 0.0;
+  for (const RotorPlacement& rotor : definition.rotors) {
+    if (rotor.aerodynamics) {
+      age = std::max(
+          age, std::min(definition.wake.cutoff_age, definition.wake.cutoff_revolutions * 2.0 * pi /
+                                                        rotor.motion.angular_speed.value(0.0)));
+    }
+  }
+  return definition.time.start_time + age;
 }
 
 }  // namespace
@@ -113,21 +122,33 @@ void check_free_wake_trim(const CaseDefinition& definition) {
   }
   const SourceLocation where{definition.source_file.string(), 0, 0};
   const char* key = "helicopter.free_wake_trim_iterations";
-  const double cutoff = definition.wake.cutoff_revolutions;
-  if (!std::isfinite(cutoff)) {
+  const double settled = settled_time(definition);
+  if (!std::isfinite(settled)) {
     throw InputError(where, key,
-                     "a [wake] cutoff_revolutions: the free wake's thrust is read once its "
-                     "oldest rows are cut off, and this wake is never cut");
+                     "a [wake] cutoff_revolutions or cutoff_age: the free wake's thrust is read "
+                     "once its oldest rows are cut off, and this wake is never cut");
   }
   const double revolution = longest_revolution(definition);
-  if (definition.time.end_time - settled_time(definition) < revolution) {
-    char text[256];
+  char text[256];
+  if (definition.time.end_time - settled < revolution) {
     std::snprintf(text, sizeof text,
                   "a run of at least the wake cut-off plus one revolution (%.6g s from the "
                   "start), got %.6g s",
-                  (cutoff + 1.0) * revolution,
+                  settled - definition.time.start_time + revolution,
                   definition.time.end_time - definition.time.start_time);
     throw InputError(where, key, text);
+  }
+  for (const RotorPlacement& rotor : definition.rotors) {
+    // The thrust is averaged over a revolution's steps: some must fall in it.
+    const double steps = 2.0 * pi / rotor.motion.angular_speed.value(definition.time.start_time) /
+                         definition.time.time_step;
+    if (rotor.aerodynamics && steps < 4.0) {
+      std::snprintf(text, sizeof text,
+                    "at least 4 time steps a revolution of each rotor to average its thrust "
+                    "over, got %.3g for rotor '%s'",
+                    steps, rotor.name.c_str());
+      throw InputError(where, key, text);
+    }
   }
 }
 
@@ -145,11 +166,10 @@ FreeWakeTrim refine_trim_with_free_wake(const CaseDefinition& untrimmed, flight:
     const auto start = std::chrono::steady_clock::now();
     CaseDefinition trimmed = untrimmed;
     apply_trim(trimmed, trim);
-    const std::vector<ThrustRecord> records =
-        free_wake_thrust(trimmed, backend,
-                         "free-wake trim pass " + std::to_string(pass + 1) + " of " +
-                             std::to_string(passes),
-                         progress);
+    const std::vector<ThrustRecord> records = free_wake_thrust(
+        trimmed, backend,
+        "free-wake trim pass " + std::to_string(pass + 1) + " of " + std::to_string(passes),
+        progress);
     const ThrustRecord* main = record_named(records, settings.main_rotor);
     const ThrustRecord* tail = record_named(records, settings.tail_rotor);
     FreeWakeTrimPass report;
@@ -158,8 +178,8 @@ FreeWakeTrim refine_trim_with_free_wake(const CaseDefinition& untrimmed, flight:
       const flight::TrimResult& old = trim.trims[k];
       // T_free_wake - T_fast at the controls of this pass.
       const auto correction = [&](const ThrustRecord* record, double fast, double balanced) {
-        const double free_wake =
-            record->revolution_mean(trim.points[k].time, settled, time.end_time);
+        const double free_wake = record->revolution_mean(trim.points[k].time, settled,
+                                                         record->time.back(), time.time_step);
         report.largest_thrust_mismatch = std::max(report.largest_thrust_mismatch,
                                                   std::abs(free_wake - fast - balanced) / weight);
         return free_wake - fast;

@@ -187,6 +187,7 @@ void write_trim_csv(const std::filesystem::path& path, const flight::PathTrim& t
                  {"iterations", "-"},
                  {"main_thrust_fast_model", "N"},
                  {"main_thrust_correction", "N"},
+                 {"tail_thrust_fast_model", "N"},
                  {"tail_thrust_correction", "N"}},
                 std::vector<std::string>{
                     "quasi-steady trims along the flight path (flight/trim.hpp), interpolated "
@@ -201,7 +202,7 @@ void write_trim_csv(const std::filesystem::path& path, const flight::PathTrim& t
     const flight::TrimResult& result = trim.trims[k];
     const flight::TrimVariables& v = result.variables;
     const auto& flap = result.loads.main_rotor.state;
-    const std::array<double, 20> row{point.time,
+    const std::array<double, 21> row{point.time,
                                      point.speed,
                                      radians_to_degrees(point.flight_path_angle),
                                      point.acceleration,
@@ -220,6 +221,7 @@ void write_trim_csv(const std::filesystem::path& path, const flight::PathTrim& t
                                      static_cast<double>(result.iterations),
                                      result.loads.main_rotor.thrust,
                                      result.thrust_corrections.main,
+                                     result.loads.tail_rotor.thrust,
                                      result.thrust_corrections.tail};
     csv.write_row(row);
   }

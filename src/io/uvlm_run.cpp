@@ -259,6 +259,19 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
       options.gpus ? backends::make_multi_gpu_backend(*options.gpus)
                    : backends::make_backend(backend_kind),
       case_definition.biot_savart);
+  const bool records_sources =
+      !case_definition.acoustics.observers.empty() || case_definition.output.wopwop;
+  if (records_sources) {
+    // Refuse before any work a window too short to differentiate the sources.
+    const long recorded =
+        aero::steps_from(case_definition.time, case_definition.acoustics.source_start);
+    if (recorded < 5) {
+      throw InputError({case_definition.source_file.string(), 0, 0}, "acoustics.source_start",
+                       "expected at least 5 steps from source_start to the end time to "
+                       "differentiate the sources, got " +
+                           std::to_string(recorded));
+    }
+  }
   check_free_wake_trim(case_definition);
   // Refuse an existing output folder before any work is done.
   OutputDirectory output(options.output_directory, options.force);
@@ -301,15 +314,7 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
   CsvWriter loads_csv(staging / "loads.csv", loads_columns(), comments);
 
   std::optional<RotorNoiseSources> noise_sources;
-  if (!definition.acoustics.observers.empty() || definition.output.wopwop) {
-    // Refuse before the run a window too short to differentiate the sources.
-    const long recorded = aero::steps_from(definition.time, definition.acoustics.source_start);
-    if (recorded < 5) {
-      throw InputError({definition.source_file.string(), 0, 0}, "acoustics.source_start",
-                       "expected at least 5 steps from source_start to the end time to "
-                       "differentiate the sources, got " +
-                           std::to_string(recorded));
-    }
+  if (records_sources) {
     noise_sources.emplace(definition, solver);
   }
   std::vector<std::unique_ptr<RotorLoadsWriter>> rotor_writers;

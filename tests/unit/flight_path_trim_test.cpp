@@ -148,3 +148,32 @@ TEST(FlightPathTrim, NonConvergedTrimIsReported) {
   EXPECT_THROW(trim_path(helicopter, {{1.0, 0.0, 0.0, 0.0}, {1.0, 10.0, 0.0, 0.0}}),
                std::invalid_argument);
 }
+
+TEST(FlightPathTrim, BladeLoadingIsTheThrustTheRotorCarries) {
+  // C_T / sigma against max_blade_loading, from the thrust the main rotor
+  // carries: with a free-wake thrust correction (thrust_corrections.hpp) the
+  // fast model's share falls, the rotor's does not. A limit 1 % under the
+  // hover loading is crossed with and without a +10 % W correction.
+  HelicopterDefinition helicopter = example_helicopter();
+  const TrimResult plain = trim(helicopter, {0.0, 0.0, 0.0});
+  const RotorDefinition& rotor = helicopter.main_rotor;
+  const double loading = plain.loads.main_rotor.thrust_coefficient / rotor.solidity();
+  helicopter.max_blade_loading = 0.99 * loading;
+  const auto blade_loading = [&](const TrimResult& result) {
+    for (const LimitViolation& v : check_limits(helicopter, result, 0.0, 0)) {
+      if (v.limit_kind == FlightLimit::blade_loading) {
+        return v.value;
+      }
+    }
+    return 0.0;  // not crossed
+  };
+  // The definition: C_T / sigma of the fast model's thrust (1e-12: round-off).
+  EXPECT_NEAR(blade_loading(plain), loading, 1e-12 * loading);
+  const TrimResult corrected =
+      trim(helicopter, {0.0, 0.0, 0.0}, {}, std::nullopt, {0.1 * helicopter.weight(), 0.0});
+  ASSERT_TRUE(corrected.converged);
+  // The fast model now makes about 10 % less, the rotor still carries the
+  // weight: the loading is within 1 % of the plain one (shaft tilt, torque).
+  EXPECT_LT(corrected.loads.main_rotor.thrust_coefficient / rotor.solidity(), 0.95 * loading);
+  EXPECT_NEAR(blade_loading(corrected), loading, 0.01 * loading);
+}

@@ -159,4 +159,18 @@ TEST(FlightTrim, ThrustCorrectionsTakeTheirShareOfTheBalance) {
   const HelicopterLoads without =
       evaluate_helicopter_loads(helicopter, {0.0, 0.0, 0.0}, corrected.variables, {}, cold);
   EXPECT_NEAR(norm(without.force_body), corrections.main, 1e-6 * helicopter.weight());
+  // The correction acts at the hub, along its z axis: its moment about the cg.
+  const RotorDefinition& main = helicopter.main_rotor;
+  const Vec3 arm = main.hub_position_body - helicopter.center_of_gravity_body;
+  const Vec3 moment = cross(arm, main.hub_to_body.apply({0.0, 0.0, corrections.main}));
+  EXPECT_LT(norm(with.moment_body - without.moment_body - moment),
+            1e-9 * helicopter.weight() * main.radius);
+  // A tail-rotor correction: the fast tail thrust falls by it (the tail's
+  // thrust balances the torque alone, so exactly but for the changed
+  // torque's share: 1 % of the correction).
+  const ThrustCorrections tail{0.0, 0.1 * plain.loads.tail_rotor.thrust};
+  const TrimResult tail_corrected = trim(helicopter, {0.0, 0.0, 0.0}, {}, std::nullopt, tail);
+  ASSERT_TRUE(tail_corrected.converged);
+  EXPECT_NEAR(plain.loads.tail_rotor.thrust - tail_corrected.loads.tail_rotor.thrust, tail.tail,
+              0.01 * std::abs(tail.tail));
 }

@@ -15,6 +15,7 @@
 #include "rotornoise/core/constants.hpp"
 #include "rotornoise/core/error.hpp"
 #include "rotornoise/io/case_file.hpp"
+#include "rotornoise/io/free_wake_trim.hpp"
 #include "rotornoise/io/uvlm_run.hpp"
 #include "small_helicopter_case.hpp"
 
@@ -134,6 +135,10 @@ TEST(FreeWakeTrimValidation, FreeWakeCarriesTheThrustItsTrimBalances) {
   // The fast model's trim leaves the free-wake rotor off the thrust it needs
   // (measured below); the test is meaningless if it did not.
   EXPECT_GT(fast_mismatch, 0.02);
+  // Measured: 0.0039 against 0.136, a ratio of 0.03. A quarter allows for
+  // the chaotic free wake's run-to-run change (docs/performance.md
+  // 2026-12-14: a few per cent of CT between runs of the same controls)
+  // and catches a correction of the wrong sign or left out.
   EXPECT_LT(refined_mismatch, 0.25 * fast_mismatch);
 
   nlohmann::json summary;
@@ -152,10 +157,13 @@ TEST(FreeWakeTrimValidation, RefusesWakesWithoutCutOffAndShortRunsBeforeWriting)
   io::RunOptions options;
   options.output_directory = out;
   options.backend = backends::BackendKind::cpu;
+  std::string coarse = steady_approach(1);
+  coarse.replace(coarse.find("azimuth_step = 20.0"), 19, "azimuth_step = 120.0");
   for (const auto& [text, expected] :
-       {std::pair{steady_approach(1, ""), std::string("cutoff_revolutions")},
+       {std::pair{steady_approach(1, ""), std::string("cutoff_revolutions or cutoff_age")},
         std::pair{steady_approach(1, "cutoff_revolutions = 1.0", 0.0),
-                  std::string("cut-off plus one revolution")}}) {
+                  std::string("cut-off plus one revolution")},
+        std::pair{coarse, std::string("at least 4 time steps a revolution")}}) {
     try {
       io::run_uvlm_case(io::parse_case(text, "steady.toml"), options);
       ADD_FAILURE() << "expected an InputError";
@@ -166,4 +174,7 @@ TEST(FreeWakeTrimValidation, RefusesWakesWithoutCutOffAndShortRunsBeforeWriting)
     }
     EXPECT_FALSE(fs::exists(out));
   }
+  // A wake cut by age alone is cut too (the solver takes the smaller cut-off).
+  EXPECT_NO_THROW(io::check_free_wake_trim(
+      io::parse_case(steady_approach(1, "cutoff_age = 0.21"), "steady.toml")));
 }
