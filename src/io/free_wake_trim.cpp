@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <optional>
+#include <iostream>
 #include <string>
 
 #include "io/rotor_hub_loads.hpp"
