@@ -285,16 +285,14 @@ RunSummary run_uvlm_case(const CaseDefinition& case_definition, const RunOptions
   std::optional<flight::PathTrim> trim;
   std::vector<FreeWakeTrimPass> free_wake_trim_passes;
   if (definition.helicopter) {
-    const CaseDefinition untrimmed = definition;
-    trim = trim_case(definition);
+    trim = trim_flight_path(definition);
     if (const int passes = definition.helicopter->free_wake_trim_iterations; passes > 0) {
       FreeWakeTrim refined = refine_trim_with_free_wake(
-          untrimmed, *trim, *backend, passes, options.show_progress ? &std::cout : nullptr);
+          definition, *trim, *backend, passes, options.show_progress ? &std::cout : nullptr);
       trim = std::move(refined.trim);
       free_wake_trim_passes = std::move(refined.passes);
-      definition = untrimmed;
-      apply_trim(definition, *trim);
     }
+    apply_trim(definition, *trim);
     write_trim_csv(staging / "trim.csv", *trim);
     // Observers carried with the aircraft follow the trimmed attitude too.
     for (acoustics::Observer& observer : definition.acoustics.observers) {

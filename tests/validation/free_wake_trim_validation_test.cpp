@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "csv_column.hpp"
 #include "rotornoise/core/constants.hpp"
 #include "rotornoise/core/error.hpp"
 #include "rotornoise/io/case_file.hpp"
@@ -55,43 +56,6 @@ speed = 30.0
              "trim_interval = 0.421\nfree_wake_trim_iterations = " + std::to_string(passes) + "\n");
 }
 
-/// Rows of a CSV of `rotornoise run` (comments and the header skipped).
-std::vector<std::vector<double>> csv_rows(const fs::path& path, std::vector<std::string>& header) {
-  std::ifstream file(path);
-  std::string line;
-  std::vector<std::vector<double>> rows;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#') {
-      continue;
-    }
-    if (header.empty()) {
-      for (std::size_t at = 0, next; at <= line.size(); at = next + 1) {
-        next = std::min(line.find(',', at), line.size());
-        header.push_back(line.substr(at, next - at));
-      }
-      continue;
-    }
-    std::vector<double> row;
-    for (std::size_t at = 0, next; at <= line.size(); at = next + 1) {
-      next = std::min(line.find(',', at), line.size());
-      row.push_back(std::stod(line.substr(at, next - at)));
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-double column(const std::vector<std::string>& header, const std::vector<double>& row,
-              const std::string& name) {
-  for (std::size_t k = 0; k < header.size(); ++k) {
-    if (header[k] == name) {
-      return row[k];
-    }
-  }
-  ADD_FAILURE() << "no column " << name;
-  return std::nan("");
-}
-
 struct Balance {
   double free_wake_thrust = 0.0;  ///< N, mean over the last revolution
   double balanced_thrust = 0.0;   ///< N, fast model + correction at the end point
@@ -105,17 +69,15 @@ Balance run_and_read(int passes, const fs::path& out) {
   options.force = true;
   options.backend = backends::BackendKind::cpu;
   io::run_uvlm_case(definition, options);
-  std::vector<std::string> rotor_header;
-  const auto rotor = csv_rows(out / "rotor_main.csv", rotor_header);
+  const std::vector<double> thrust = test::csv_column(out / "rotor_main.csv", "thrust [N]");
   Balance balance;
-  for (std::size_t k = rotor.size() - kStepsPerRevolution; k < rotor.size(); ++k) {
-    balance.free_wake_thrust += column(rotor_header, rotor[k], "thrust [N]") / kStepsPerRevolution;
+  for (std::size_t k = thrust.size() - kStepsPerRevolution; k < thrust.size(); ++k) {
+    balance.free_wake_thrust += thrust[k] / kStepsPerRevolution;
   }
-  std::vector<std::string> trim_header;
-  const auto trim = csv_rows(out / "trim.csv", trim_header);
-  balance.correction = column(trim_header, trim.back(), "main_thrust_correction [N]");
+  const fs::path trim = out / "trim.csv";
+  balance.correction = test::csv_column(trim, "main_thrust_correction [N]").back();
   balance.balanced_thrust =
-      column(trim_header, trim.back(), "main_thrust_fast_model [N]") + balance.correction;
+      test::csv_column(trim, "main_thrust_fast_model [N]").back() + balance.correction;
   return balance;
 }
 

@@ -11,13 +11,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numeric>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "csv_column.hpp"
 #include "rotornoise/core/constants.hpp"
 #include "rotornoise/core/text_file.hpp"
 #include "rotornoise/io/case_file.hpp"
@@ -55,27 +54,7 @@ std::string reduced(const std::string& text, const std::string& end,
 
 // Mean of column "CT [-]" of a rotor CSV over its last `rows` rows.
 double mean_thrust_coefficient(const fs::path& csv, std::size_t rows) {
-  std::ifstream file(csv);
-  std::string line;
-  std::vector<double> values;
-  std::size_t column = 0;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#') {
-      continue;
-    }
-    std::vector<std::string> fields;
-    std::stringstream stream(line);
-    for (std::string field; std::getline(stream, field, ',');) {
-      fields.push_back(field);
-    }
-    if (values.empty() && column == 0) {
-      for (std::size_t k = 0; k < fields.size(); ++k) {
-        column = fields[k] == "CT [-]" ? k : column;
-      }
-      continue;
-    }
-    values.push_back(std::stod(fields.at(column)));
-  }
+  const std::vector<double> values = test::csv_column(csv, "CT [-]");
   EXPECT_GE(values.size(), rows);
   return std::accumulate(values.end() - static_cast<long>(rows), values.end(), 0.0) /
          static_cast<double>(rows);

@@ -42,7 +42,7 @@ struct FreeWakeTrim {
 void check_free_wake_trim(const CaseDefinition& definition);
 
 /// `untrimmed` is the case as read (with [helicopter]), `trim` its fast-model
-/// trim (trim_case). Throws as check_free_wake_trim, and InputError at
+/// trim (trim_flight_path). Throws as check_free_wake_trim, and InputError at
 /// [flight_path] when a re-trimmed point cannot be flown.
 /// Prints a line per pass to `progress` when not null.
 FreeWakeTrim refine_trim_with_free_wake(const CaseDefinition& untrimmed, flight::PathTrim trim,
