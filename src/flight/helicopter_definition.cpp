@@ -29,6 +29,7 @@ void HelicopterDefinition::validate() const {
   try {
     main_rotor.validate();
     tail_rotor.validate();
+    fin.validate();
   } catch (const std::invalid_argument& error) {
     fail(error.what());
   }

@@ -71,13 +71,16 @@ HelicopterLoads evaluate_helicopter_loads(const HelicopterDefinition& helicopter
   loads.fuselage_drag_body = {drag(helicopter.drag_area_forward, velocity_body.x),
                               drag(helicopter.drag_area_side, velocity_body.y),
                               drag(helicopter.drag_area_vertical, velocity_body.z)};
+  loads.fin_force_body = fin_force_body(helicopter.fin, air_velocity_body, rho);
   loads.weight_body = heading_to_body.apply({0.0, 0.0, -helicopter.weight()});
   loads.inertial_force_body =
       heading_to_body.apply(-helicopter.mass * condition.acceleration * path_direction_heading);
 
   loads.force_body = loads.main_rotor_force_body + loads.tail_rotor_force_body +
-                     loads.fuselage_drag_body + loads.weight_body + loads.inertial_force_body;
-  loads.moment_body = main.moment_about_cg_body + tail.moment_about_cg_body;
+                     loads.fin_force_body + loads.fuselage_drag_body + loads.weight_body +
+                     loads.inertial_force_body;
+  loads.moment_body = main.moment_about_cg_body + tail.moment_about_cg_body +
+                      cross(helicopter.fin.position_body - cg, loads.fin_force_body);
   loads.rotor_power = main.solution.power + tail.solution.power;
   loads.engine_power = loads.rotor_power / helicopter.transmission_efficiency;
   return loads;

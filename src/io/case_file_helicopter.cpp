@@ -52,6 +52,11 @@ std::optional<HelicopterSettings> read_helicopter(const TableReader& root,
                                                "installed_power",
                                                "transmission_efficiency",
                                                "max_blade_loading",
+                                               "fin_area",
+                                               "fin_position",
+                                               "fin_incidence",
+                                               "fin_lift_curve_slope",
+                                               "fin_max_lift_coefficient",
                                                "lift_curve_slope",
                                                "profile_drag",
                                                "profile_drag_alpha2",
@@ -93,6 +98,26 @@ std::optional<HelicopterSettings> read_helicopter(const TableReader& root,
   }
   helicopter.max_blade_loading =
       table->number("max_blade_loading", "CT/sigma", Bound::non_negative).value_or(0.0);
+  // The vertical fin (flight/vertical_fin.hpp): optional; its position is
+  // required with an area, the other keys have the model's defaults.
+  flight::VerticalFin& fin = helicopter.fin;
+  fin.area = table->number("fin_area", "m^2", Bound::non_negative).value_or(0.0);
+  if (fin.area > 0.0) {
+    fin.position_body = table->required("fin_position", table->vec3("fin_position", "m"));
+  } else {
+    // A fin key without an area would silently do nothing.
+    for (const std::string_view key :
+         {"fin_position", "fin_incidence", "fin_lift_curve_slope", "fin_max_lift_coefficient"}) {
+      if (table->contains(key)) {
+        table->fail(key, "expected fin_area > 0 with it (a fin without an area has no force)");
+      }
+    }
+  }
+  fin.incidence = degrees_to_radians(table->number("fin_incidence", "deg").value_or(0.0));
+  fin.lift_curve_slope = table->number("fin_lift_curve_slope", "1/rad", Bound::positive)
+                             .value_or(fin.lift_curve_slope);
+  fin.max_lift_coefficient = table->number("fin_max_lift_coefficient", "", Bound::positive)
+                                 .value_or(fin.max_lift_coefficient);
   // Section aerodynamics of both rotors' blades (Leishman 2006 ch. 3; the
   // defaults are the flight module's example helicopter's).
   for (flight::RotorDefinition* rotor : {&helicopter.main_rotor, &helicopter.tail_rotor}) {

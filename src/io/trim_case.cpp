@@ -188,7 +188,8 @@ void write_trim_csv(const std::filesystem::path& path, const flight::PathTrim& t
                  {"main_thrust_fast_model", "N"},
                  {"main_thrust_correction", "N"},
                  {"tail_thrust_fast_model", "N"},
-                 {"tail_thrust_correction", "N"}},
+                 {"tail_thrust_correction", "N"},
+                 {"fin_side_force", "N"}},
                 std::vector<std::string>{
                     "quasi-steady trims along the flight path (flight/trim.hpp), interpolated "
                     "linearly in time for the run",
@@ -196,13 +197,15 @@ void write_trim_csv(const std::filesystem::path& path, const flight::PathTrim& t
                     "frame (pitch nose up, roll about body x aft)",
                     "thrust corrections: the free wake's revolution-mean thrust less the fast "
                     "model's, added in the trim's balance (io/free_wake_trim.hpp; 0 without "
-                    "free_wake_trim_iterations)"});
+                    "free_wake_trim_iterations)",
+                    "fin side force: along body y, positive to starboard (flight/vertical_fin.hpp; "
+                    "0 without fin_area)"});
   for (std::size_t k = 0; k < trim.points.size(); ++k) {
     const flight::FlightPathPoint& point = trim.points[k];
     const flight::TrimResult& result = trim.trims[k];
     const flight::TrimVariables& v = result.variables;
     const auto& flap = result.loads.main_rotor.state;
-    const std::array<double, 21> row{point.time,
+    const std::array<double, 22> row{point.time,
                                      point.speed,
                                      radians_to_degrees(point.flight_path_angle),
                                      point.acceleration,
@@ -222,7 +225,8 @@ void write_trim_csv(const std::filesystem::path& path, const flight::PathTrim& t
                                      result.loads.main_rotor.thrust,
                                      result.thrust_corrections.main,
                                      result.loads.tail_rotor.thrust,
-                                     result.thrust_corrections.tail};
+                                     result.thrust_corrections.tail,
+                                     result.loads.fin_force_body.y};
     csv.write_row(row);
   }
   csv.close();

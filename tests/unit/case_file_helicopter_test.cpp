@@ -64,6 +64,36 @@ TEST(CaseFileHelicopter, ReadsTheTrimSettingsAndTheRotorsThatOnlyEnterTheTrim) {
             0);
 }
 
+TEST(CaseFileHelicopter, ReadsTheVerticalFin) {
+  const io::CaseDefinition definition =
+      io::parse_case(kHead + kPath + kHelicopter +
+                         "fin_area = 1.5\nfin_position = [7.5, 0.1, 1.0]\nfin_incidence = 4.0\n"
+                         "fin_lift_curve_slope = 3.0\nfin_max_lift_coefficient = 1.2\n" +
+                         rotor("main", "") + rotor("tail", ""),
+                     "h.toml");
+  const flight::VerticalFin& fin = definition.helicopter->parameters.fin;
+  EXPECT_EQ(fin.area, 1.5);
+  EXPECT_EQ(fin.position_body.x, 7.5);
+  EXPECT_EQ(fin.position_body.z, 1.0);
+  EXPECT_NEAR(fin.incidence, degrees_to_radians(4.0), 1e-15);  // degrees at the boundary
+  EXPECT_EQ(fin.lift_curve_slope, 3.0);
+  EXPECT_EQ(fin.max_lift_coefficient, 1.2);
+  // Without fin keys: no fin.
+  EXPECT_EQ(
+      io::parse_case(kHead + kPath + kHelicopter + rotor("main", "") + rotor("tail", ""), "h.toml")
+          .helicopter->parameters.fin.area,
+      0.0);
+  // An area needs a position; a fin key without an area is an error, not ignored.
+  EXPECT_EQ(parse_error(kHead + kPath + kHelicopter + "fin_area = 1.5\n" + rotor("main", "") +
+                        rotor("tail", ""))
+                .key(),
+            "helicopter.fin_position");
+  EXPECT_EQ(parse_error(kHead + kPath + kHelicopter + "fin_incidence = 4.0\n" + rotor("main", "") +
+                        rotor("tail", ""))
+                .key(),
+            "helicopter.fin_incidence");
+}
+
 TEST(CaseFileHelicopter, ErrorsNameTheKey) {
   EXPECT_EQ(parse_error(kHead + kPath +
                         "[helicopter]\nmain_rotor = \"main\"\ntail_rotor = \"rear\"\nmass = 1.0\n" +

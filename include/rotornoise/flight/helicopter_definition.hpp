@@ -1,6 +1,6 @@
 #pragma once
 /// A single-main-rotor helicopter for trim: mass, centre of gravity,
-/// fuselage drag, power, main and tail rotors, and control limits.
+/// fuselage drag, power, main and tail rotors, vertical fin and control limits.
 ///
 /// Body frame (as in the repo, docs/architecture.md): x aft, y to starboard,
 /// z up. All positions in the body frame, metres.
@@ -8,6 +8,7 @@
 
 #include "rotornoise/core/vec3.hpp"
 #include "rotornoise/flight/rotor_definition.hpp"
+#include "rotornoise/flight/vertical_fin.hpp"
 
 namespace rotornoise::flight {
 
@@ -41,6 +42,7 @@ struct HelicopterDefinition {
   double max_blade_loading = 0.0;
   RotorDefinition main_rotor;
   RotorDefinition tail_rotor;
+  VerticalFin fin;  ///< area 0 (the default): no fin
   ControlLimits limits;
 
   double weight() const;  ///< m g, N

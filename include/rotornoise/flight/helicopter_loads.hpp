@@ -3,13 +3,15 @@
 /// flight condition for given controls and attitude: the residual the trim
 /// drives to zero.
 ///
-///   sum F = F_MR + F_TR + D_fuselage + m g - m a = 0
-///   sum M_cg = sum (r_hub - r_cg) x F_rotor + M_rotor = 0
+///   sum F = F_MR + F_TR + Y_fin + D_fuselage + m g - m a = 0
+///   sum M_cg = sum (r_hub - r_cg) x F_rotor + M_rotor + (r_fin - r_cg) x Y_fin = 0
 /// (Padfield 2007, Helicopter Flight Dynamics, ch. 4, trim), body frame (x aft, y starboard,
 /// z up), rotor loads revolution-averaged (rotor_model.hpp). Fuselage drag
 /// acts at the cg, per body axis on the cross-flow principle:
-/// D_i = -(1/2) rho f_i |v_i| v_i (v the body velocity relative to the air). Not modelled: fuselage
-/// and tail-surface lift and moments, rotor–fuselage and main–tail-rotor interference.
+/// D_i = -(1/2) rho f_i |v_i| v_i (v the body velocity relative to the air). The
+/// vertical fin's side force: vertical_fin.hpp. Not modelled: fuselage and
+/// horizontal-tail lift and moments, rotor–fuselage, rotor–fin and main–tail-rotor
+/// interference.
 #include "rotornoise/core/rotation.hpp"
 #include "rotornoise/flight/flight_condition.hpp"
 #include "rotornoise/flight/helicopter_definition.hpp"
@@ -37,6 +39,7 @@ struct HelicopterLoads {
   Vec3 main_rotor_force_body;  ///< with the thrust correction
   Vec3 tail_rotor_force_body;  ///< with the thrust correction
   Vec3 fuselage_drag_body;
+  Vec3 fin_force_body;  ///< the vertical fin's side force, N
   Vec3 weight_body;
   Vec3 inertial_force_body;  ///< -m a
   Rotation body_to_heading;
