@@ -22,7 +22,7 @@ out=${OUT:-out/device}
 limit=${1:-150}
 parts=${PARTS:-tests biot_savart wing acoustics approach mr}
 mkdir -p "$out"
-bin=build/cuda/bin
+bin=${BIN:-build/cuda/bin}  # BIN: another build's bin, e.g. a baseline
 has() { [[ " $parts " == *" $1 "* ]]; }
 { nvidia-smi --query-gpu=name,clocks.max.sm --format=csv,noheader; nproc; date -u; } | tee "$out/machine.txt"
 if has tests; then

@@ -41,6 +41,10 @@ if(ROTORNOISE_ENABLE_CUDA)
     PUBLIC ${PROJECT_SOURCE_DIR}/include
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(rotornoise_cuda PRIVATE rotornoise_warnings CUDA::cusolver)
+  if(ROTORNOISE_ENABLE_OPENMP)
+    # For its host-only .cpp files (host_staging.cpp): the flags apply to C++ only.
+    target_link_libraries(rotornoise_cuda PRIVATE OpenMP::OpenMP_CXX)
+  endif()
   set_target_properties(rotornoise_cuda PROPERTIES CUDA_SEPARABLE_COMPILATION OFF
                                                    POSITION_INDEPENDENT_CODE ON)
   target_compile_definitions(rotornoise_cuda PUBLIC ROTORNOISE_HAVE_CUDA_BACKEND)

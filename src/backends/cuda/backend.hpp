@@ -25,6 +25,7 @@
 #include <cuda_runtime.h>
 #include <cusolverDn.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <mutex>
@@ -34,6 +35,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "../point_bounds.hpp"
 #include "rotornoise/backends/backend.hpp"
 
 namespace rotornoise::backends::cuda {
@@ -75,39 +77,70 @@ class DeviceBuffer {
   T* data_ = nullptr;
 };
 
-/// A device allocation that grows on demand and keeps its storage between
-/// calls, so that repeated kernel calls of similar size allocate nothing.
-/// The contents are not kept when it grows.
-template <typename T>
-class DeviceArray {
+/// The capacity to allocate for `count` elements when `capacity` is too
+/// small: at least half as much again, so that inputs growing a little every
+/// step (a wake filling to its cut-off) reallocate only some tens of times.
+inline std::size_t grown_capacity(std::size_t count, std::size_t capacity) {
+  return capacity == 0 ? count : std::max(count, capacity + capacity / 2);
+}
+
+/// Where a GrowingArray lives: device memory, or page-locked host memory,
+/// between which and the device copies run at the link's speed and
+/// asynchronously (copies from pageable memory go through the driver's
+/// staging buffers).
+enum class MemorySpace { device, pinned_host };
+
+/// An allocation that grows on demand and keeps its storage between calls,
+/// so that repeated kernel calls of similar size allocate nothing. The
+/// contents are not kept when it grows.
+template <typename T, MemorySpace Space>
+class GrowingArray {
  public:
-  DeviceArray() = default;
-  DeviceArray(const DeviceArray&) = delete;
-  DeviceArray& operator=(const DeviceArray&) = delete;
-  ~DeviceArray() {
+  GrowingArray() = default;
+  GrowingArray(const GrowingArray&) = delete;
+  GrowingArray& operator=(const GrowingArray&) = delete;
+  ~GrowingArray() {
     if (data_ != nullptr) {
-      cudaFree(data_);  // A destructor cannot throw; a failed free leaks at worst.
+      release(data_);  // A destructor cannot throw; a failed free leaks at worst.
     }
   }
   /// Room for at least `count` elements.
   T* reserve(std::size_t count) {
     if (count > capacity_) {
+      const std::size_t capacity = grown_capacity(count, capacity_);
       if (data_ != nullptr) {
-        check(cudaFree(data_), "cudaFree");
+        check(release(data_), "freeing a buffer");
         data_ = nullptr;
         capacity_ = 0;
       }
-      check(cudaMalloc(reinterpret_cast<void**>(&data_), count * sizeof(T)), "cudaMalloc");
-      capacity_ = count;
+      void** const address = reinterpret_cast<void**>(&data_);
+      if constexpr (Space == MemorySpace::device) {
+        check(cudaMalloc(address, capacity * sizeof(T)), "cudaMalloc");
+      } else {
+        check(cudaMallocHost(address, capacity * sizeof(T)), "cudaMallocHost");
+      }
+      capacity_ = capacity;
     }
     return data_;
   }
   T* data() const { return data_; }
 
  private:
+  static cudaError_t release(T* data) {
+    if constexpr (Space == MemorySpace::device) {
+      return cudaFree(data);
+    } else {
+      return cudaFreeHost(data);
+    }
+  }
   T* data_ = nullptr;
   std::size_t capacity_ = 0;
 };
+
+template <typename T>
+using DeviceArray = GrowingArray<T, MemorySpace::device>;
+template <typename T>
+using PinnedArray = GrowingArray<T, MemorySpace::pinned_host>;
 
 /// A non-blocking CUDA stream, destroyed with the object.
 class CudaStream {
@@ -144,6 +177,10 @@ class CudaEvent {
 struct LocalFrame {
   Vec3 origin;
   double radius = 0.0;
+
+  static LocalFrame of(const PointBounds& bounds) {
+    return {(bounds.low + bounds.high) * 0.5, 0.5 * norm(bounds.high - bounds.low)};
+  }
 
   float4 point(const Vec3& p, float w) const {
     return make_float4(static_cast<float>(p.x - origin.x), static_cast<float>(p.y - origin.y),
@@ -343,6 +380,9 @@ class CudaBackend final : public Backend {
   // Device buffers reused between calls (allocation costs more than the
   // kernel for small calls); the mutex keeps concurrent calls apart.
   struct InducedVelocityBuffers {
+    PinnedArray<Vec3> staged_targets;
+    PinnedArray<VortexSegment> staged_segments;
+    PinnedArray<Vec3> staged_velocities;
     DeviceArray<Vec3> targets;
     DeviceArray<VortexSegment> segments;
     DeviceArray<double> velocities;

@@ -23,6 +23,7 @@
 
 #include "../induced_velocity_arguments.hpp"
 #include "backend.hpp"
+#include "host_staging.hpp"
 #include "resident.hpp"
 #include "segment_interaction.hpp"
 
@@ -263,30 +264,11 @@ void enqueue_induced_velocities(const Vec3* targets, int target_count,
 }
 
 LocalFrame local_frame(std::span<const Vec3> points) {
-  Vec3 low = points.front();
-  Vec3 high = points.front();
-  for (const Vec3& p : points) {
-    low = {std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z)};
-    high = {std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z)};
-  }
-  return {(low + high) * 0.5, 0.5 * norm(high - low)};
+  return LocalFrame::of(stage_call_inputs(points, {}, nullptr, nullptr));
 }
 
 LocalFrame local_frame(std::span<const Vec3> targets, std::span<const VortexSegment> segments) {
-  Vec3 low = targets.empty() ? segments.front().start : targets.front();
-  Vec3 high = low;
-  const auto include = [&](const Vec3& p) {
-    low = {std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z)};
-    high = {std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z)};
-  };
-  for (const Vec3& p : targets) {
-    include(p);
-  }
-  for (const VortexSegment& s : segments) {
-    include(s.start);
-    include(s.end);
-  }
-  return {(low + high) * 0.5, 0.5 * norm(high - low)};
+  return LocalFrame::of(stage_call_inputs(targets, segments, nullptr, nullptr));
 }
 
 float core_parameter(VortexCoreModel core, double core_radius, double length,
@@ -331,27 +313,34 @@ void CudaBackend::induced_velocities(std::span<const Vec3> targets,
   }
   const int target_count = checked_count(targets.size(), "targets");
   const int segment_count = checked_count(segments.size(), "segments");
-  const LocalFrame frame = local_frame(targets, segments);
 
   static_assert(sizeof(Vec3) == 3 * sizeof(double) && std::is_trivially_copyable_v<Vec3>);
   static_assert(std::is_trivially_copyable_v<VortexSegment>);
   const std::lock_guard lock(buffers_mutex_);
   check(cudaSetDevice(device_), "cudaSetDevice");
+  // The inputs go through page-locked buffers, the frame found on the way;
+  // the conversion to float runs on the device: the host only copies.
+  Vec3* const staged_targets = buffers_.staged_targets.reserve(targets.size());
+  VortexSegment* const staged_segments = buffers_.staged_segments.reserve(segments.size());
+  Vec3* const staged_velocities = buffers_.staged_velocities.reserve(targets.size());
+  const LocalFrame frame =
+      LocalFrame::of(stage_call_inputs(targets, segments, staged_targets, staged_segments));
   Vec3* const device_targets = buffers_.targets.reserve(targets.size());
   VortexSegment* const device_segments = buffers_.segments.reserve(segments.size());
   double* const device_velocities = buffers_.velocities.reserve(3 * targets.size());
-  // The conversion to float runs on the device: the host only copies.
-  check(cudaMemcpyAsync(device_targets, targets.data(), targets.size_bytes(),
+  check(cudaMemcpyAsync(device_targets, staged_targets, targets.size_bytes(),
                         cudaMemcpyHostToDevice, nullptr),
         "cudaMemcpy of the targets");
-  check(cudaMemcpyAsync(device_segments, segments.data(), segments.size_bytes(),
+  check(cudaMemcpyAsync(device_segments, staged_segments, segments.size_bytes(),
                         cudaMemcpyHostToDevice, nullptr),
         "cudaMemcpy of the segments");
   enqueue_induced_velocities(device_targets, target_count, device_segments, segment_count, frame,
                              core, buffers_.workspace, device_velocities, nullptr);
-  check(cudaMemcpy(velocities.data(), device_velocities, velocities.size_bytes(),
-                   cudaMemcpyDeviceToHost),
-        "cudaMemcpy of the velocities (or the kernels before it)");
+  check(cudaMemcpyAsync(staged_velocities, device_velocities, velocities.size_bytes(),
+                        cudaMemcpyDeviceToHost, nullptr),
+        "cudaMemcpy of the velocities");
+  check(cudaStreamSynchronize(nullptr), "cudaStreamSynchronize (or the kernels before it)");
+  copy_velocities({staged_velocities, velocities.size()}, velocities.data());
 }
 
 // ResidentBiotSavart (resident.hpp)

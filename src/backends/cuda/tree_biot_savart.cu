@@ -61,6 +61,7 @@
 #include "../segment_multipole.hpp"
 #include "../tree_code_options.hpp"
 #include "backend.hpp"
+#include "host_staging.hpp"
 #include "segment_interaction.hpp"
 #include "tree_biot_savart.hpp"
 
@@ -578,6 +579,10 @@ struct TreeBiotSavart::State {
   TreeCodeOptions options;
   int device = 0;  // the device current at construction, where the stream and buffers live
   CudaStream stream;
+  // The inputs and the velocities pass through page-locked host buffers.
+  PinnedArray<Vec3> staged_targets;
+  PinnedArray<VortexSegment> staged_segments;
+  PinnedArray<Vec3> staged_velocities;
   DeviceArray<Vec3> targets;
   DeviceArray<VortexSegment> segments;
   DeviceArray<VortexSegment> sorted_segments;
@@ -619,6 +624,9 @@ struct TreeBiotSavart::State {
 void TreeBiotSavart::State::reserve(std::size_t target_count, std::size_t segment_count,
                                     std::size_t cell_count, std::size_t chunks) {
   const std::size_t largest = std::max(target_count, segment_count);
+  staged_targets.reserve(target_count);
+  staged_segments.reserve(segment_count);
+  staged_velocities.reserve(target_count);
   targets.reserve(target_count);
   segments.reserve(segment_count);
   sorted_segments.reserve(segment_count);
@@ -699,9 +707,6 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
   const int target_count = static_cast<int>(targets.size());
   const int segment_count = checked_count(segments.size(), "segments");
   const TreeShape shape = tree_shape(segment_count);
-  const LocalFrame frame = local_frame(targets, segments);
-  // The cube about the frame's origin with half side its half-diagonal holds every point.
-  const double half_side = frame.radius;
   const WalkSplit split = walk_split(shape, target_count, s.walk_warps_wanted);
   check(cudaSetDevice(s.device), "cudaSetDevice");
   s.reserve(targets.size(), segments.size(), static_cast<std::size_t>(shape.cells),
@@ -709,12 +714,17 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
   const cudaStream_t stream = s.stream.get();
   constexpr int kThreads = 256;
 
+  // Staged in page-locked memory, the frame found on the way.
+  const LocalFrame frame = LocalFrame::of(
+      stage_call_inputs(targets, segments, s.staged_targets.data(), s.staged_segments.data()));
+  // The cube about the frame's origin with half side its half-diagonal holds every point.
+  const double half_side = frame.radius;
   Vec3* const device_targets = s.targets.data();
   VortexSegment* const device_segments = s.segments.data();
-  check(cudaMemcpyAsync(device_targets, targets.data(), targets.size_bytes(),
+  check(cudaMemcpyAsync(device_targets, s.staged_targets.data(), targets.size_bytes(),
                         cudaMemcpyHostToDevice, stream),
         "cudaMemcpy of the targets");
-  check(cudaMemcpyAsync(device_segments, segments.data(), segments.size_bytes(),
+  check(cudaMemcpyAsync(device_segments, s.staged_segments.data(), segments.size_bytes(),
                         cudaMemcpyHostToDevice, stream),
         "cudaMemcpy of the segments");
 
@@ -804,12 +814,13 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
   check(cudaGetLastError(), "scatter_velocities_kernel launch");
 
   unsigned long long host_work[2] = {0, 0};
-  check(cudaMemcpyAsync(velocities.data(), device_velocities, velocities.size_bytes(),
+  check(cudaMemcpyAsync(s.staged_velocities.data(), device_velocities, velocities.size_bytes(),
                         cudaMemcpyDeviceToHost, stream),
         "cudaMemcpy of the velocities");
   check(cudaMemcpyAsync(host_work, work, sizeof host_work, cudaMemcpyDeviceToHost, stream),
         "cudaMemcpy of the work counts");
   check(cudaStreamSynchronize(stream), "cudaStreamSynchronize (or the tree code's kernels)");
+  copy_velocities({s.staged_velocities.data(), velocities.size()}, velocities.data());
   counts.direct_interactions = static_cast<std::size_t>(host_work[0]);
   counts.expansion_interactions = static_cast<std::size_t>(host_work[1]);
   return counts;
