@@ -71,7 +71,7 @@ HelicopterLoads evaluate_helicopter_loads(const HelicopterDefinition& helicopter
   loads.fuselage_drag_body = {drag(helicopter.drag_area_forward, velocity_body.x),
                               drag(helicopter.drag_area_side, velocity_body.y),
                               drag(helicopter.drag_area_vertical, velocity_body.z)};
-  loads.fin_force_body = fin_force_body(helicopter.fin, air_velocity_body, rho);
+  loads.fin_force_body = fin_side_force(helicopter.fin, air_velocity_body, rho);
   loads.weight_body = heading_to_body.apply({0.0, 0.0, -helicopter.weight()});
   loads.inertial_force_body =
       heading_to_body.apply(-helicopter.mass * condition.acceleration * path_direction_heading);

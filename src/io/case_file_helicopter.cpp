@@ -1,5 +1,6 @@
 // The [helicopter] table of a case file (docs/case-format.md): what the trim
 // needs besides the rotors' [[rotor]] tables and the [flight_path].
+#include <cmath>
 #include <string>
 
 #include "io/case_file_sections.hpp"
@@ -103,7 +104,12 @@ std::optional<HelicopterSettings> read_helicopter(const TableReader& root,
   flight::VerticalFin& fin = helicopter.fin;
   fin.area = table->number("fin_area", "m^2", Bound::non_negative).value_or(0.0);
   if (fin.area > 0.0) {
-    fin.position_body = table->required("fin_position", table->vec3("fin_position", "m"));
+    const auto position = table->vec3("fin_position", "m");
+    if (!position) {
+      table->fail("fin_position", "expected the fin's position [x, y, z] in m (body frame) with "
+                                  "fin_area");
+    }
+    fin.position_body = *position;
   } else {
     // A fin key without an area would silently do nothing.
     for (const std::string_view key :
@@ -113,7 +119,11 @@ std::optional<HelicopterSettings> read_helicopter(const TableReader& root,
       }
     }
   }
-  fin.incidence = degrees_to_radians(table->number("fin_incidence", "deg").value_or(0.0));
+  const double incidence = table->number("fin_incidence", "deg").value_or(0.0);
+  if (!(std::abs(incidence) < 90.0)) {
+    table->fail("fin_incidence", "expected an incidence in (-90, 90) degrees");
+  }
+  fin.incidence = degrees_to_radians(incidence);
   fin.lift_curve_slope = table->number("fin_lift_curve_slope", "1/rad", Bound::positive)
                              .value_or(fin.lift_curve_slope);
   fin.max_lift_coefficient = table->number("fin_max_lift_coefficient", "", Bound::positive)

@@ -92,6 +92,11 @@ TEST(CaseFileHelicopter, ReadsTheVerticalFin) {
                         rotor("tail", ""))
                 .key(),
             "helicopter.fin_incidence");
+  EXPECT_EQ(parse_error(kHead + kPath + kHelicopter +
+                        "fin_area = 1.5\nfin_position = [7.5, 0.0, 1.0]\nfin_incidence = 95.0\n" +
+                        rotor("main", "") + rotor("tail", ""))
+                .key(),
+            "helicopter.fin_incidence");
 }
 
 TEST(CaseFileHelicopter, ErrorsNameTheKey) {

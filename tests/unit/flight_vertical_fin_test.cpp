@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include "rotornoise/core/constants.hpp"
 #include "rotornoise/flight/example_helicopter.hpp"
@@ -33,7 +34,7 @@ TEST(VerticalFin, SideForceIsDynamicPressureTimesAreaTimesLiftCoefficient) {
   const VerticalFin fin = example_fin();
   const double density = 1.225;
   // Forward flight: the air flows aft (+x body) at 40 m/s; Y = q S a i.
-  const Vec3 forward = fin_force_body(fin, {40.0, 0.0, 0.0}, density);
+  const Vec3 forward = fin_side_force(fin, {40.0, 0.0, 0.0}, density);
   const double expected = 0.5 * density * 1600.0 * fin.area * fin.lift_curve_slope * fin.incidence;
   EXPECT_NEAR(forward.y, expected, 1e-12 * expected);  // the same arithmetic: rounding only
   EXPECT_GT(forward.y, 0.0);                           // leading edge to starboard: to starboard
@@ -44,38 +45,45 @@ TEST(VerticalFin, SideForceIsDynamicPressureTimesAreaTimesLiftCoefficient) {
   // horizontal speed; the vertical component does not enter.
   VerticalFin plain = fin;
   plain.incidence = 0.0;
-  const Vec3 slip = fin_force_body(plain, {40.0, -4.0, -3.0}, density);
+  const Vec3 slip = fin_side_force(plain, {40.0, -4.0, -3.0}, density);
   const double slip_expected =
       0.5 * density * (1600.0 + 16.0) * fin.area * fin.lift_curve_slope * std::atan2(-4.0, 40.0);
   EXPECT_NEAR(slip.y, slip_expected, 1e-12 * std::abs(slip_expected));
   EXPECT_LT(slip.y, 0.0);
-  // Rearward flight sees the same angle of attack (|u_x|).
-  EXPECT_EQ(fin_force_body(fin, {-40.0, 0.0, 0.0}, density).y, forward.y);
+  // Rearward flight: the flow meets the fin from behind, so the incidence
+  // pushes it to port, with the same magnitude.
+  EXPECT_EQ(fin_side_force(fin, {-40.0, 0.0, 0.0}, density).y, -forward.y);
 }
 
 TEST(VerticalFin, StallLimitsTheLiftCoefficientAndNoAirNoArea) {
   VerticalFin fin = example_fin();
   fin.incidence = degrees_to_radians(40.0);  // a 40 deg: C_L = 1.75 unclamped
   const double q = 0.5 * 1.225 * 900.0;
-  EXPECT_NEAR(fin_force_body(fin, {30.0, 0.0, 0.0}, 1.225).y, q * fin.area * 1.0, 1e-12 * q);
+  EXPECT_NEAR(fin_side_force(fin, {30.0, 0.0, 0.0}, 1.225).y, q * fin.area * 1.0, 1e-12 * q);
   fin.incidence = -fin.incidence;
-  EXPECT_NEAR(fin_force_body(fin, {30.0, 0.0, 0.0}, 1.225).y, -q * fin.area * 1.0, 1e-12 * q);
+  EXPECT_NEAR(fin_side_force(fin, {30.0, 0.0, 0.0}, 1.225).y, -q * fin.area * 1.0, 1e-12 * q);
   // Hover (no horizontal air speed at the fin in this model) and no fin.
-  EXPECT_EQ(norm(fin_force_body(fin, {0.0, 0.0, -10.0}, 1.225)), 0.0);
+  EXPECT_EQ(norm(fin_side_force(fin, {0.0, 0.0, -10.0}, 1.225)), 0.0);
   VerticalFin none;
-  EXPECT_EQ(norm(fin_force_body(none, {40.0, 0.0, 0.0}, 1.225)), 0.0);
+  EXPECT_EQ(norm(fin_side_force(none, {40.0, 0.0, 0.0}, 1.225)), 0.0);
   // Bad fields are named.
   fin.max_lift_coefficient = 0.0;
-  EXPECT_THROW(fin.validate(), std::invalid_argument);
+  try {
+    fin.validate();
+    ADD_FAILURE() << "no error for max_lift_coefficient = 0";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("max_lift_coefficient"), std::string::npos);
+  }
 }
 
 // The fin's yaw moment r_x,fin Y replaces tail-rotor thrust: the tail rotor's
 // thrust along hub z = (0, cos c, sin c) has the yaw arm r_x,TR cos c about
 // the cg, so the fin should take Delta T = r_x,fin Y / (r_x,TR cos c) off it
-// if the main rotor's torque stayed the same. The torque changes a little
-// with the re-trimmed main rotor (the fin's side force and roll moment
-// change its cyclics and the fuselage roll; the tail's power does not enter
-// it): measured 0.4 % of Delta T at 40 m/s, held to 2 %.
+// if nothing else in the yaw balance changed. Other terms change a little
+// with the re-trim: the main rotor's torque (the fin's side force and roll
+// moment change its cyclics and the fuselage roll), and the tail rotor's own
+// torque reaction (its yaw share -Q_TR sin c) and in-plane force, which fall
+// with its thrust: together 0.4 % of Delta T at 40 m/s, held to 2 %.
 TEST(VerticalFin, TrimUnloadsTheTailRotorByTheFinsYawMoment) {
   HelicopterDefinition without = example_helicopter();
   HelicopterDefinition with = without;

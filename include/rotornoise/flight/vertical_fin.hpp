@@ -8,12 +8,13 @@
 /// Dynamics, ch. 3, in the small-angle form of a trim): a lifting surface in the body's x–z plane,
 /// lift along body y,
 ///   Y_fin = q S C_L,  q = (1/2) rho (u_x^2 + u_y^2),
-///   C_L = clamp(a (i + atan2(u_y, |u_x|)), -C_L,max, +C_L,max),
+///   C_L = clamp(a (sign(u_x) i + atan2(u_y, |u_x|)), -C_L,max, +C_L,max),
 /// with u the air velocity relative to the fin in the body frame (x aft,
 /// y starboard, z up), i the fin's incidence (positive with its leading edge
 /// to starboard, so that it pushes to starboard in forward flight), a its
 /// lift-curve slope and C_L,max its stall limit. atan2(u_y, |u_x|) is minus
-/// the sideslip: air from starboard (u_y < 0) pushes the fin to port. The
+/// the sideslip: air from starboard (u_y < 0) pushes the fin to port; in
+/// rearward flight (u_x < 0) the incidence acts the other way. The
 /// force acts at the fin's aerodynamic centre. Not modelled: the main and
 /// tail rotors' wakes at the fin (blockage, sidewash), the fin's drag (it
 /// belongs to the fuselage drag area), the vertical component of u.
@@ -36,6 +37,6 @@ struct VerticalFin {
 
 /// The fin's side force (body frame, N) for the air velocity relative to
 /// the fin `air_velocity_body` (m/s) and air density (kg/m^3).
-Vec3 fin_force_body(const VerticalFin& fin, const Vec3& air_velocity_body, double density);
+Vec3 fin_side_force(const VerticalFin& fin, const Vec3& air_velocity_body, double density);
 
 }  // namespace rotornoise::flight
