@@ -4,8 +4,15 @@
 // upload runs at the link's speed) and their bounding box found in the same
 // pass, in parallel for large inputs. The box sets the call's local frame
 // (cuda/backend.hpp, LocalFrame); min and max do not depend on the order, so
-// it is the box a serial loop finds, bit for bit.
-#include <algorithm>
+// it is the box a serial loop finds, bit for bit (but for the sign of a zero
+// bound, which std::min and std::max take from their first argument).
+//
+// Only for host code compiled with OpenMP where the build has it (the cuda
+// back-end's host_staging.cpp, the tests): compiled without it in another
+// file, this inline code would have two definitions.
+#ifdef __CUDACC__
+#error "staged_copy.hpp is host code: include cuda/host_staging.hpp in .cu files"
+#endif
 #include <cstddef>
 #include <span>
 
@@ -26,8 +33,8 @@ inline PointBounds copy_and_bound(std::span<const Vec3> targets,
   const auto target_count = static_cast<std::ptrdiff_t>(targets.size());
   const auto segment_count = static_cast<std::ptrdiff_t>(segments.size());
   // Threads pay off from some 1e4 elements (a fork costs microseconds).
-  const bool parallel = target_count + segment_count >= 16384;
-  RN_OMP(parallel if (parallel)) {
+  const bool threaded = target_count + segment_count >= 16384;
+  RN_OMP(parallel if (threaded)) {
     PointBounds local{first, first};
     RN_OMP(for schedule(static) nowait)
     for (std::ptrdiff_t i = 0; i < target_count; ++i) {

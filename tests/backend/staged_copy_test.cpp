@@ -8,7 +8,12 @@
 #include <algorithm>
 #include <cstddef>
 #include <random>
+#include <string>
 #include <vector>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 #include "backend/random_vortex_inputs.hpp"
 
@@ -42,8 +47,15 @@ void expect_same(const Vec3& a, const Vec3& b) {
 }  // namespace
 
 TEST(StagedCopy, CopiesExactlyAndBoundsAsASerialLoop) {
+#if defined(_OPENMP)
+  // At least two threads, so that the threaded branch and its merge run
+  // on a one-core machine too.
+  omp_set_num_threads(std::max(2, omp_get_max_threads()));
+#endif
   std::mt19937 rng(4242);
   const std::size_t sizes[][2] = {{1, 0}, {0, 1}, {31, 33}, {1000, 1}, {1, 20000}, {40001, 70003}};
+  // (A bound of zero may differ from the serial loop's in its sign:
+  // staged_copy.hpp; random points never are zero.)
   for (const auto& [target_count, segment_count] : sizes) {
     const std::vector<Vec3> targets = consistency::random_points(rng, target_count);
     const std::vector<VortexSegment> segments = consistency::random_segments(rng, segment_count);

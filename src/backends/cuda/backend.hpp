@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -109,23 +110,32 @@ class GrowingArray {
     if (count > capacity_) {
       const std::size_t capacity = grown_capacity(count, capacity_);
       if (data_ != nullptr) {
-        check(release(data_), "freeing a buffer");
+        check(release(data_), Space == MemorySpace::device ? "cudaFree" : "cudaFreeHost");
         data_ = nullptr;
         capacity_ = 0;
       }
-      void** const address = reinterpret_cast<void**>(&data_);
-      if constexpr (Space == MemorySpace::device) {
-        check(cudaMalloc(address, capacity * sizeof(T)), "cudaMalloc");
+      // The margin is a convenience: if it does not fit, the exact size.
+      if (allocate(capacity) == cudaSuccess) {
+        capacity_ = capacity;
       } else {
-        check(cudaMallocHost(address, capacity * sizeof(T)), "cudaMallocHost");
+        cudaGetLastError();  // clears the failed allocation's error
+        check(allocate(count), Space == MemorySpace::device ? "cudaMalloc" : "cudaMallocHost");
+        capacity_ = count;
       }
-      capacity_ = capacity;
     }
     return data_;
   }
   T* data() const { return data_; }
 
  private:
+  cudaError_t allocate(std::size_t count) {
+    void** const address = reinterpret_cast<void**>(&data_);
+    if constexpr (Space == MemorySpace::device) {
+      return cudaMalloc(address, count * sizeof(T));
+    } else {
+      return cudaMallocHost(address, count * sizeof(T));
+    }
+  }
   static cudaError_t release(T* data) {
     if constexpr (Space == MemorySpace::device) {
       return cudaFree(data);
@@ -141,6 +151,19 @@ template <typename T>
 using DeviceArray = GrowingArray<T, MemorySpace::device>;
 template <typename T>
 using PinnedArray = GrowingArray<T, MemorySpace::pinned_host>;
+
+/// Waits for `stream` when the scope is left by an exception: asynchronous
+/// copies from page-locked staging buffers may still be reading them, and
+/// the next call refills (or frees) those buffers.
+struct SynchronizeOnThrow {
+  cudaStream_t stream;
+  int exceptions = std::uncaught_exceptions();
+  ~SynchronizeOnThrow() {
+    if (std::uncaught_exceptions() > exceptions) {
+      cudaStreamSynchronize(stream);  // A destructor cannot throw: its error is dropped.
+    }
+  }
+};
 
 /// A non-blocking CUDA stream, destroyed with the object.
 class CudaStream {
@@ -377,8 +400,9 @@ class CudaBackend final : public Backend {
 
   int device_ = 0;
   std::string description_;
-  // Device buffers reused between calls (allocation costs more than the
-  // kernel for small calls); the mutex keeps concurrent calls apart.
+  // Device and page-locked host buffers reused between calls (allocation
+  // costs more than the kernel for small calls); the mutex keeps concurrent
+  // calls apart.
   struct InducedVelocityBuffers {
     PinnedArray<Vec3> staged_targets;
     PinnedArray<VortexSegment> staged_segments;

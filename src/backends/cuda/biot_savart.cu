@@ -328,6 +328,7 @@ void CudaBackend::induced_velocities(std::span<const Vec3> targets,
   Vec3* const device_targets = buffers_.targets.reserve(targets.size());
   VortexSegment* const device_segments = buffers_.segments.reserve(segments.size());
   double* const device_velocities = buffers_.velocities.reserve(3 * targets.size());
+  const SynchronizeOnThrow drain{nullptr};
   check(cudaMemcpyAsync(device_targets, staged_targets, targets.size_bytes(),
                         cudaMemcpyHostToDevice, nullptr),
         "cudaMemcpy of the targets");

@@ -218,6 +218,23 @@ struct CellSums {
   /// The squared distance from the centre to the farthest endpoint, as the
   /// bits of a non-negative double (which order as the double), for atomicMax.
   unsigned long long* extents;
+
+  /// Writes all of one cell's sums except its extent (cell_extents_kernel's,
+  /// or the leaf build's own store).
+  __device__ void store(int cell, const double (&cell_moments)[kMoments], const double (&low)[3],
+                        const double (&high)[3], const double (&centre)[3], double largest_core,
+                        int kept_count) const {
+    for (int k = 0; k < kMoments; ++k) {
+      moments[static_cast<std::size_t>(cell) * kMoments + k] = cell_moments[k];
+    }
+    for (int k = 0; k < 3; ++k) {
+      boxes[6 * cell + k] = low[k];
+      boxes[6 * cell + 3 + k] = high[k];
+      centres[3 * cell + k] = centre[k];
+    }
+    cores[cell] = largest_core;
+    kept[cell] = kept_count;
+  }
 };
 
 /// Level 0: one warp per leaf, one lane per segment; the box, centre, largest
@@ -271,16 +288,7 @@ __global__ void __launch_bounds__(kBuildThreads)
     return;
   }
   const int cell = leaf_offset + leaf;
-  for (int k = 0; k < kMoments; ++k) {
-    sums.moments[static_cast<std::size_t>(cell) * kMoments + k] = moments[k];
-  }
-  for (int k = 0; k < 3; ++k) {
-    sums.boxes[6 * cell + k] = low[k];
-    sums.boxes[6 * cell + 3 + k] = high[k];
-    sums.centres[3 * cell + k] = centre[k];
-  }
-  sums.cores[cell] = largest_core;
-  sums.kept[cell] = kept;
+  sums.store(cell, moments, low, high, centre, largest_core, kept);
   sums.extents[cell] = static_cast<unsigned long long>(__double_as_longlong(extent_squared));
 }
 
@@ -324,16 +332,7 @@ __global__ void build_level_kernel(TreeShape shape, int level, CellSums sums) {
                          sums.centres[3 * c + 2] - centre[2]};
     add_translated_moments(moments, sums.moments + static_cast<std::size_t>(c) * kMoments, t);
   }
-  for (int k = 0; k < kMoments; ++k) {
-    sums.moments[static_cast<std::size_t>(cell) * kMoments + k] = moments[k];
-  }
-  for (int k = 0; k < 3; ++k) {
-    sums.boxes[6 * cell + k] = low[k];
-    sums.boxes[6 * cell + 3 + k] = high[k];
-    sums.centres[3 * cell + k] = centre[k];
-  }
-  sums.cores[cell] = largest_core;
-  sums.kept[cell] = kept;
+  sums.store(cell, moments, low, high, centre, largest_core, kept);
 }
 
 /// The extents of the cells of levels >= 1 (zero beforehand): one thread per
@@ -715,6 +714,7 @@ TreeCodeCounts TreeBiotSavart::induced_velocities(std::span<const Vec3> targets,
   constexpr int kThreads = 256;
 
   // Staged in page-locked memory, the frame found on the way.
+  const SynchronizeOnThrow drain{stream};
   const LocalFrame frame = LocalFrame::of(
       stage_call_inputs(targets, segments, s.staged_targets.data(), s.staged_segments.data()));
   // The cube about the frame's origin with half side its half-diagonal holds every point.
