@@ -4,14 +4,19 @@ alone against the main and tail rotor together, both at the §5.4 resolution
 (main-rotor dpsi 0.8 deg, 5 revolutions of wake), at the three certification
 microphones.
 
-  tools/paper_s54.py --main-rotor DIR --main-and-tail DIR [--figures docs/figures]
+  tools/paper_s54.py --main-rotor DIR --main-and-tail DIR [DIR ...]
+                     [--labels LABEL ...] [--figures docs/figures]
 
 Each DIR is as for tools/paper_s53.py (a results folder of `rotornoise run`
-or a case folder of tools/paper_device_runs.sh). Prints the Markdown table of
-LAmax, SEL, PNLTM and EPNL per microphone for both runs and their difference,
-both runs' main-rotor CT over their recorded revolution, and their steps and
-wall times. With --figures it writes paper-s54-oaspl-dba.png (OASPL-dBA
-against time at the three microphones, both runs: the paper's Figure 25 kind).
+or a case folder of tools/paper_device_runs.sh). Several main + tail rotor
+runs (e.g. with different fins, named by --labels) are each compared with
+the main rotor alone. Prints the Markdown table of LAmax, SEL, PNLTM and
+EPNL per microphone for the main rotor and each main + tail rotor run and
+their difference, every run's main-rotor CT over its recorded revolution,
+its trimmed tail-rotor thrust and fin side force (trim.csv, first trim
+point), and its steps and wall time. With --figures it writes
+paper-s54-oaspl-dba.png (OASPL-dBA against time at the three microphones,
+every run: the paper's Figure 25 kind).
 Paper §5.4: "The Certification path (also coupled MR and TR) OASPL-dBA
 time-history is not significantly affected by including the TR".
 """
@@ -20,6 +25,7 @@ import os
 import sys
 
 from paper_s53 import load, oaspl_figure, revolution_means, table
+from paper_study import read_csv
 
 
 def recorded_ct(run):
@@ -30,22 +36,46 @@ def recorded_ct(run):
     return revolution_means(run["ct"][-steps:], steps)[-1][1]
 
 
+def first_trim(run_folder):
+    """(tail-rotor thrust of the fast model [N], fin side force [N]) at the
+    first trim point, from the run's trim.csv (0 for a column it lacks)."""
+    for out in (os.path.join(run_folder, "out"), run_folder):
+        path = os.path.join(out, "trim.csv")
+        if os.path.exists(path):
+            header, rows = read_csv(path)
+            pick = lambda name: rows[0][header.index(name)] if name in header else 0.0
+            return pick("tail_thrust_fast_model [N]"), pick("fin_side_force [N]")
+    return None
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--main-rotor", required=True)
-    parser.add_argument("--main-and-tail", required=True)
+    parser.add_argument("--main-and-tail", required=True, nargs="+")
+    parser.add_argument("--labels", nargs="*", help="one per --main-and-tail run")
     parser.add_argument("--figures")
     args = parser.parse_args()
+    labels = args.labels or [os.path.basename(os.path.normpath(f)) for f in args.main_and_tail]
+    if len(labels) != len(args.main_and_tail):
+        parser.error("give one label per --main-and-tail run")
     alone = load(args.main_rotor)
-    both = load(args.main_and_tail)
-    table(alone, both, ("main rotor", "main + tail rotor"))
-    for name, run in (("main rotor", alone), ("main + tail rotor", both)):
+    runs = [("main rotor", alone, args.main_rotor)]
+    for folder, label in zip(args.main_and_tail, labels):
+        both = load(folder)
+        print(f"### {label}")
+        table(alone, both, ("main rotor", label))
+        runs.append((label, both, folder))
+    for name, run, folder in runs:
         r = run["summary"]["run"]
+        trim = first_trim(folder)
+        trim_text = (f", trimmed tail-rotor thrust {trim[0]:.0f} N, fin side force {trim[1]:.0f} N"
+                     if trim else "")
         print(f"{name}: {r['steps']} steps of {r['time_step_s'] * 1e3:.4f} ms, main-rotor CT "
-              f"{recorded_ct(run):.5f} over the recorded revolution, whole run "
+              f"{recorded_ct(run):.5f} over the recorded revolution{trim_text}, whole run "
               f"{r['wall_time_s']:.1f} s, backend {r['backend']}")
     if args.figures:
-        oaspl_figure(((alone, "main rotor", "-"), (both, "main + tail rotor", "--")),
+        styles = ["-", "--", ":", "-."]
+        oaspl_figure([(run, name, styles[k % len(styles)]) for k, (name, run, _) in enumerate(runs)],
                      os.path.join(args.figures, "paper-s54-oaspl-dba.png"))
     return 0
 
