@@ -56,7 +56,7 @@ def load(folder):
         mics[mic] = {"levels": levels, "history": history}
     header, rows = read_csv(os.path.join(out, "rotor_main.csv"))
     ct = [(row[0], row[header.index("CT [-]")]) for row in rows]
-    return {"case": case, "summary": summary, "mics": mics, "ct": ct}
+    return {"case": case, "summary": summary, "mics": mics, "ct": ct, "out": out}
 
 
 def revolution_means(ct, steps_per_revolution):

@@ -36,16 +36,16 @@ def recorded_ct(run):
     return revolution_means(run["ct"][-steps:], steps)[-1][1]
 
 
-def first_trim(run_folder):
+def first_trim(run):
     """(tail-rotor thrust of the fast model [N], fin side force [N]) at the
-    first trim point, from the run's trim.csv (0 for a column it lacks)."""
-    for out in (os.path.join(run_folder, "out"), run_folder):
-        path = os.path.join(out, "trim.csv")
-        if os.path.exists(path):
-            header, rows = read_csv(path)
-            pick = lambda name: rows[0][header.index(name)] if name in header else 0.0
-            return pick("tail_thrust_fast_model [N]"), pick("fin_side_force [N]")
-    return None
+    first trim point, from the trim.csv of a run (load()) (0 for a column it
+    lacks), or None without one."""
+    path = os.path.join(run["out"], "trim.csv")
+    if not os.path.exists(path):
+        return None
+    header, rows = read_csv(path)
+    pick = lambda name: rows[0][header.index(name)] if name in header else 0.0
+    return pick("tail_thrust_fast_model [N]"), pick("fin_side_force [N]")
 
 
 def main():
@@ -59,15 +59,15 @@ def main():
     if len(labels) != len(args.main_and_tail):
         parser.error("give one label per --main-and-tail run")
     alone = load(args.main_rotor)
-    runs = [("main rotor", alone, args.main_rotor)]
+    runs = [("main rotor", alone)]
     for folder, label in zip(args.main_and_tail, labels):
         both = load(folder)
         print(f"### {label}")
         table(alone, both, ("main rotor", label))
-        runs.append((label, both, folder))
-    for name, run, folder in runs:
+        runs.append((label, both))
+    for name, run in runs:
         r = run["summary"]["run"]
-        trim = first_trim(folder)
+        trim = first_trim(run)
         trim_text = (f", trimmed tail-rotor thrust {trim[0]:.0f} N, fin side force {trim[1]:.0f} N"
                      if trim else "")
         print(f"{name}: {r['steps']} steps of {r['time_step_s'] * 1e3:.4f} ms, main-rotor CT "
@@ -75,7 +75,7 @@ def main():
               f"{r['wall_time_s']:.1f} s, backend {r['backend']}")
     if args.figures:
         styles = ["-", "--", ":", "-."]
-        oaspl_figure([(run, name, styles[k % len(styles)]) for k, (name, run, _) in enumerate(runs)],
+        oaspl_figure([(run, name, styles[k % len(styles)]) for k, (name, run) in enumerate(runs)],
                      os.path.join(args.figures, "paper-s54-oaspl-dba.png"))
     return 0
 
